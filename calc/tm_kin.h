@@ -1,0 +1,120 @@
+/*
+** tm_kin.h: TeachMover kinematics (inverse, forward, limit check).
+**
+** This is the one place that knows the Microbot TeachMover's geometry,
+** its motor constants and the rounding rule that reproduces the opcode
+** table of the 1986 RVG thesis (Appendix E) word for word.  Both micc
+** (the MIC compiler, which stores absolute counts with @QWRITE) and CALC
+** (which moves the arm with relative @STEP commands) link it, so that a
+** point means the same motor counts everywhere.  It is pure computation:
+** no I/O, no allocation, no global state beyond two constant tables.
+** See docs/kinematics.md for the model, the two constant sets and the
+** @STEP versus @QWRITE rule.
+*/
+#ifndef tm_kin_h
+#define tm_kin_h
+
+/* Number of motors: 1 base, 2 shoulder, 3 elbow, 4 right wrist,
+** 5 left wrist, 6 gripper.  Arrays are indexed 0..5 for motors 1..6. */
+#define TM_NMOTORS 6
+
+/* A Cartesian point as MIC writes it. */
+typedef struct tm_pose {
+  double x;        /* inches, forward from the base axis */
+  double y;        /* inches, to the left (base + is toward +y) */
+  double z;        /* inches, up from the table (fingertips) */
+  double pitch;    /* degrees from horizontal, -90 = hand pointing down */
+  double roll;     /* degrees, referenced to the workspace */
+  double grip;     /* gripper opening, inches (0 closed .. 3 open) */
+} tm_pose;
+
+/* Motor positions in half-steps, relative to the home pose
+** (5, 0, 0, -90, 0, 0) where @RESET zeroes the position registers.
+** These are the values @QWRITE stores and @READ returns. */
+typedef struct tm_steps {
+  long j[TM_NMOTORS];   /* motors 1..6 at j[0]..j[5] */
+} tm_steps;
+
+/* Result of a solve.  Every limit that a point can break has its own
+** code; the order below is the order in which tm_ik_check tests them. */
+typedef enum tm_status {
+  TM_OK = 0,
+  TM_ERR_REACH,      /* beyond reach of the arm */
+  TM_ERR_BODY,       /* hand too close to the body (base column) */
+  TM_ERR_BASE,       /* base rotation beyond +/-90 deg */
+  TM_ERR_SHOULDER,   /* shoulder elevation outside -35..+144 deg */
+  TM_ERR_ELBOW,      /* elbow bend outside -149..0 deg (relative) */
+  TM_ERR_PITCH,      /* wrist pitch beyond +/-90 deg of the forearm */
+  TM_ERR_ROLL,       /* wrist roll beyond +/-360 deg */
+  TM_ERR_GRIP,       /* gripper opening outside 0..3 in */
+  TM_ERR_ARG         /* NULL pointer, NaN or infinite value, count overflow */
+} tm_status;
+
+/* One complete set of constants.  Two are built in (docs/kinematics.md
+** section "Constants"); both reproduce Appendix E, 294 of 294 words. */
+typedef struct tm_consts {
+  const char *name;        /* "A" or "B" */
+  double c[TM_NMOTORS];    /* half-steps per radian (motors 1-5), per inch (6) */
+  double h;                /* table to shoulder axis, inches */
+  double l;                /* shoulder-elbow = elbow-wrist, inches */
+  double ll;               /* wrist axis to fingertips, inches */
+  long home[TM_NMOTORS];   /* raw counts at the home pose (Round half away) */
+} tm_consts;
+
+extern const tm_consts tm_variant_a;   /* manual geometry, C3 = -661.25 */
+extern const tm_consts tm_variant_b;   /* C3 = -4158/2pi, H-LL = 3.83; default */
+
+/* The home pose, (5, 0, 0, -90, 0, 0). */
+extern const tm_pose tm_home;
+
+/* Joint limits, degrees (and inches for the gripper, reach). */
+#define TM_REACH_MAX     17.8    /* max horizontal reach RR, inches */
+#define TM_BODY_MIN      2.25    /* min RR while z < TM_BODY_ZMAX, inches */
+#define TM_BODY_ZMAX     15.0
+#define TM_BASE_MAX      90.0
+#define TM_SHOULDER_MIN  (-35.0)
+#define TM_SHOULDER_MAX  144.0
+#define TM_ELBOW_MIN     (-149.0)
+#define TM_ELBOW_MAX     0.0
+#define TM_PITCH_MAX     90.0
+#define TM_ROLL_MAX      360.0
+#define TM_GRIP_MIN      0.0
+#define TM_GRIP_MAX      3.0
+
+/* Inverse kinematics with the default constants (variant B).
+** On success *out holds the counts relative to home; on failure *out is
+** left untouched and the status names the first limit broken. */
+tm_status tm_ik_solve(const tm_pose *p, tm_steps *out);
+
+/* Forward kinematics with the default constants: counts to pose.
+** Returns TM_ERR_ARG only for a NULL pointer. */
+tm_status tm_fk_solve(const tm_steps *s, tm_pose *out);
+
+/* Limit check only (no counts). Same codes as tm_ik_solve. */
+tm_status tm_ik_check(const tm_pose *p);
+
+/* The same three with an explicit constant set. */
+tm_status tm_ik_solve_with(const tm_consts *k, const tm_pose *p, tm_steps *out);
+tm_status tm_fk_solve_with(const tm_consts *k, const tm_steps *s, tm_pose *out);
+tm_status tm_ik_check_with(const tm_consts *k, const tm_pose *p);
+
+/* The default constant set (tm_variant_b). */
+const tm_consts *tm_default_consts(void);
+
+/* Human-readable name of a status, e.g. "beyond reach"; never NULL. */
+const char *tm_status_str(tm_status s);
+
+/* Longer description naming the limit, e.g. "shoulder outside -35..144 deg". */
+const char *tm_status_limit(tm_status s);
+
+/* Relative move from `from` to `to` (to - from, motor by motor): the six
+** J values of an @STEP command.  Differences of absolute counts, so a
+** sequence of moves never accumulates rounding error. */
+void tm_steps_delta(const tm_steps *from, const tm_steps *to, tm_steps *out);
+
+/* The rounding rules of Appendix E: trunc(x + 0.5) for raw counts
+** (Pascal Trunc(x+0.5)), half away from zero for the home counts. */
+long tm_round_raw(double x);
+long tm_round_home(double x);
+
+#endif
