@@ -1,8 +1,67 @@
-# calc/kin.mk: filled in by its issue; empty targets until then.
+# calc/kin.mk: the TeachMover kinematics library (tm_kin), its tests,
+# bench and fuzz target.  Included by calc/Makefile, which defines CC,
+# CFLAGS, WARN, SAN, PREFIX and DESTDIR; every variable here is KIN_.
+#
+#   libtmkin.a      -fPIC objects, for micc and for calc.so
+#   libtmkin-san.a  the same built with $(SAN), for sanitizer test builds
+#   test_kin        Check suite, run plain and under $(SAN) by kin-test
+
+KIN_CFLAGS  := $(CFLAGS) $(WARN) -std=c11 -D_GNU_SOURCE -fPIC
+KIN_LIBS    := -lm
+KIN_CHECK   := $(shell pkg-config --cflags --libs check 2>/dev/null || echo -lcheck_pic -lsubunit -lrt -lm -pthread)
+KIN_FUZZCC  ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
+KIN_FUZZTIME ?= 30
+KIN_HDR     := tm_kin.h
+KIN_LIB     := libtmkin.a
+KIN_LIBSAN  := libtmkin-san.a
+
 .PHONY: kin-all kin-test kin-bench kin-fuzz kin-clean kin-install
-kin-all:
-kin-test:
-kin-bench:
-kin-fuzz:
+
+kin-all: $(KIN_LIB) $(KIN_LIBSAN)
+
+tm_kin.o: tm_kin.c $(KIN_HDR)
+	$(CC) $(KIN_CFLAGS) -c -o $@ tm_kin.c
+
+tm_kin.san.o: tm_kin.c $(KIN_HDR)
+	$(CC) $(KIN_CFLAGS) $(SAN) -c -o $@ tm_kin.c
+
+$(KIN_LIB): tm_kin.o
+	rm -f $@ && ar rcs $@ $^
+
+$(KIN_LIBSAN): tm_kin.san.o
+	rm -f $@ && ar rcs $@ $^
+
+test_kin: test_kin.c $(KIN_LIB) $(KIN_HDR)
+	$(CC) $(KIN_CFLAGS) -o $@ test_kin.c $(KIN_LIB) $(KIN_CHECK) $(KIN_LIBS)
+
+test_kin_san: test_kin.c $(KIN_LIBSAN) $(KIN_HDR)
+	$(CC) $(KIN_CFLAGS) $(SAN) -o $@ test_kin.c $(KIN_LIBSAN) $(KIN_CHECK) $(KIN_LIBS)
+
+bench_kin: bench_kin.c $(KIN_LIB) $(KIN_HDR)
+	$(CC) $(KIN_CFLAGS) -o $@ bench_kin.c $(KIN_LIB) $(KIN_LIBS)
+
+fuzz_kin: fuzz_kin.c tm_kin.c $(KIN_HDR)
+	$(KIN_FUZZCC) -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
+	  -o $@ fuzz_kin.c tm_kin.c $(KIN_LIBS)
+
+# Both builds run; the status is the worse of the two.
+kin-test: test_kin test_kin_san
+	@st=0; ./test_kin || st=1; \
+	UBSAN_OPTIONS=halt_on_error=1 ./test_kin_san || st=1; exit $$st
+
+kin-bench: bench_kin
+	./bench_kin
+
+kin-fuzz: fuzz_kin
+	mkdir -p fuzz-kin-corpus
+	./fuzz_kin -max_total_time=$(KIN_FUZZTIME) -max_len=48 fuzz-kin-corpus
+
+kin-install: $(KIN_LIB)
+	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include
+	install -m 644 $(KIN_LIB) $(DESTDIR)$(PREFIX)/lib/
+	install -m 644 $(KIN_HDR) $(DESTDIR)$(PREFIX)/include/
+
 kin-clean:
-kin-install:
+	rm -f tm_kin.o tm_kin.san.o $(KIN_LIB) $(KIN_LIBSAN) test_kin test_kin_san \
+	  bench_kin fuzz_kin
+	rm -rf fuzz-kin-corpus

@@ -98,6 +98,15 @@ tm_status tm_ik_solve_with(const tm_consts *k, const tm_pose *p, tm_steps *out);
 tm_status tm_fk_solve_with(const tm_consts *k, const tm_steps *s, tm_pose *out);
 tm_status tm_ik_check_with(const tm_consts *k, const tm_pose *p);
 
+/* Unrounded counts: raw[i] = C_i * theta_i for motors 1..5 and
+** raw[5] = C3 * theta3 + C6 * grip, not yet rounded nor made relative to
+** home.  For smooth interpolation (tmsim) and for testing the geometry
+** apart from the rounding.  Same limit check and codes as tm_ik_solve. */
+tm_status tm_ik_raw_with(const tm_consts *k, const tm_pose *p, double raw[TM_NMOTORS]);
+
+/* Forward kinematics of unrounded absolute counts (inverse of the above). */
+tm_status tm_fk_raw_with(const tm_consts *k, const double raw[TM_NMOTORS], tm_pose *out);
+
 /* The default constant set (tm_variant_b). */
 const tm_consts *tm_default_consts(void);
 
@@ -116,5 +125,22 @@ void tm_steps_delta(const tm_steps *from, const tm_steps *to, tm_steps *out);
 ** (Pascal Trunc(x+0.5)), half away from zero for the home counts. */
 long tm_round_raw(double x);
 long tm_round_home(double x);
+
+/* The TeachMover's program memory (@QWRITE / @QDUMP): one step is seven
+** 16-bit words, printed signed as in Appendix E.  w[0] = function byte
+** 0x01 (move) | (255 - speed) << 8; w[1..3] = low bytes of motors 1..6,
+** two per word, odd motor in the low byte; w[4..6] = the high bytes. */
+#define TM_STEP_WORDS   7
+#define TM_MEM_STEPS    126     /* step slots 0..125 */
+#define TM_SPEED_MAX    240     /* @STEP speeds 0..240; higher is faster */
+#define TM_SPEED_THESIS 221     /* the speed of every step in Appendix E */
+
+/* Encode counts and speed (0..240) as seven signed words.  Counts are
+** taken modulo 2^16 (tm_ik_solve never returns more than 16 bits). */
+void tm_step_words(const tm_steps *s, int speed, int w[TM_STEP_WORDS]);
+
+/* Decode seven words; returns 0 if w[0]'s function byte is not 0x01.
+** *speed may be NULL. */
+int tm_words_step(const int w[TM_STEP_WORDS], tm_steps *s, int *speed);
 
 #endif
