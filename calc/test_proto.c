@@ -1,0 +1,426 @@
+/*
+** test_proto.c: cmocka tests of the TeachMover protocol against the fake link.
+**
+** Every reply code, timeouts, garbage, short reads, an unplugged cable and
+** a late reply, plus the pure formatting/parsing/packing functions.  The
+** rule under test above all: a move is sent exactly once, and whatever goes
+** wrong the caller learns the registers from @READ or that they are unknown.
+*/
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "tm_link_fake.h"
+#include "tm_proto.h"
+
+static const int32_t MOVE[TM_NMOTORS] = { 0, -1095, -524, 0, 0, -524 };
+
+static int count(const char *hay, const char *needle)
+{
+  int n = 0;
+  for (const char *s = hay; (s = strstr(s, needle)) != NULL; s++) n++;
+  return n;
+}
+
+/* A session on a fake link whose registers are known: (10,20,30,40,50,60). */
+static int setup(void **state)
+{
+  char err[256];
+  tm_proto *p = tm_proto_open("fake:arm", err, sizeof err);
+  assert_non_null(p);
+  tm_link_fake_reply(tm_proto_link(p), 1, "1\r10,20,30,40,50,60,0\r");
+  assert_int_equal(tm_proto_read(p, NULL, NULL), 0);
+  *state = p;
+  return 0;
+}
+
+static int teardown(void **state)
+{
+  tm_proto_close(*state);
+  return 0;
+}
+
+/* ---- pure functions -------------------------------------------------- */
+
+static void format_step(void **state)
+{
+  char buf[128];
+  int32_t j[TM_NMOTORS] = { 1, -2, 3, -4, 5, -6 };
+  (void)state;
+  tm_proto_format_step(buf, sizeof buf, '@', 221, j, -1);
+  assert_string_equal(buf, "@STEP 221,1,-2,3,-4,5,-6\r");
+  tm_proto_format_step(buf, sizeof buf, '#', 300, j, 5);
+  assert_string_equal(buf, "#STEP 240,1,-2,3,-4,5,-6,5\r");
+}
+
+static void parse_ints(void **state)
+{
+  long v[8];
+  (void)state;
+  assert_int_equal(tm_proto_parse_ints("240, 100, 0,-5", v, 8), 4);
+  assert_int_equal(v[3], -5);
+  assert_int_equal(tm_proto_parse_ints("", v, 8), 0);
+  assert_int_equal(tm_proto_parse_ints("1,2,x", v, 8), -1);
+  assert_int_equal(tm_proto_parse_ints("1,2,3", v, 2), -1);
+  assert_int_equal(tm_proto_parse_ints("- 1", v, 8), -1);
+  assert_int_equal(tm_proto_parse_ints("99999999999999999999999", v, 8), -1);
+  assert_int_equal(tm_proto_parse_status("1"), 1);
+  assert_int_equal(tm_proto_parse_status(" 2 "), 2);
+  assert_int_equal(tm_proto_parse_status("0"), 0);
+  assert_int_equal(tm_proto_parse_status("3"), -1);
+  assert_int_equal(tm_proto_parse_status("1,2"), -1);
+  assert_int_equal(tm_proto_parse_status("OK"), -1);
+}
+
+static void pack_words(void **state)
+{
+  /* Appendix E step 1 and docs/teachmover.md §4's example. */
+  int32_t s1[TM_NMOTORS] = { 0, -1095, -524, 0, 0, -524 }, ex[TM_NMOTORS] = { 100, -200, 0, 0, 0, 0 };
+  int16_t w[TM_PROG_WORDS], e1[TM_PROG_WORDS] = { 8705, -18176, 244, -3072, -1280, 253, -768 };
+  int32_t back[TM_NMOTORS];
+  int speed;
+  (void)state;
+  tm_proto_pack(221, s1, w);
+  assert_memory_equal(w, e1, sizeof w);
+  assert_int_equal(tm_proto_unpack(w, &speed, back), 1);
+  assert_int_equal(speed, 221);
+  assert_memory_equal(back, s1, sizeof back);
+  tm_proto_pack(240, ex, w);
+  assert_int_equal((uint16_t)w[0], 3841);
+  assert_int_equal((uint16_t)w[1], 14436);
+  assert_int_equal((uint16_t)w[4], 65280);
+}
+
+static void timing_model(void **state)
+{
+  int32_t j[TM_NMOTORS] = { 0, 1000, -500, 0, 0, 0 }, none[TM_NMOTORS] = { 0 };
+  (void)state;
+  assert_true(tm_proto_halfstep_ms(240) == 2.0);
+  assert_true(tm_proto_halfstep_ms(0) == 32.0);
+  assert_true(tm_proto_halfstep_ms(999) == 2.0);
+  assert_true(tm_proto_move_ms(240, j) == 2000.0);
+  assert_int_equal(tm_proto_step_timeout_ms(240, j, 1.0), 3000 + TM_REPLY_MS);
+  assert_int_equal(tm_proto_step_timeout_ms(240, j, 2.0), 6000 + TM_REPLY_MS);
+  assert_int_equal(tm_proto_step_timeout_ms(0, none, 1.0), TM_REPLY_MS);
+  /* slower speed, longer wait */
+  assert_true(tm_proto_step_timeout_ms(100, j, 1.0) > tm_proto_step_timeout_ms(200, j, 1.0));
+}
+
+/* ---- @STEP replies ----------------------------------------------------- */
+
+static void step_reply_1(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  int32_t reg[TM_NMOTORS];
+  tm_link_fake_reply(l, 2, "1\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_OK);
+  assert_int_equal(r.reply, 1);
+  assert_true(r.reg_known);
+  assert_int_equal(r.reg[1], 20 - 1095);
+  assert_int_equal(r.reg[5], 60 - 524);
+  assert_true(tm_proto_registers(p, reg));
+  assert_int_equal(reg[2], 30 - 524);
+  assert_string_equal(tm_link_fake_sent(l), "@READ\r@STEP 221,0,-1095,-524,0,0,-524\r");
+  /* the wait scaled with the move: 1095 half-steps at 221 */
+  assert_in_range(tm_link_fake_max_timeout(l), tm_proto_step_timeout_ms(221, MOVE, 1.0) - 50,
+                  tm_proto_step_timeout_ms(221, MOVE, 1.0));
+}
+
+static void step_reply_2_stop_key(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "2\r");
+  tm_link_fake_reply(l, 3, "1\r10,-300,-100,40,50,-100,1792\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_STOPPED);
+  assert_int_equal(r.reply, 2);
+  assert_true(r.reg_known);
+  assert_int_equal(r.reg[1], -300);
+  assert_non_null(strstr(r.why, "STOP key"));
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);   /* never resent */
+  assert_int_equal(count(tm_link_fake_sent(l), "@READ"), 2);
+}
+
+static void step_reply_0_refused(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "0\r");
+  tm_link_fake_reply(l, 3, "1\r10,-500,30,40,50,60,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_REFUSED);
+  assert_int_equal(r.reply, 0);
+  assert_int_equal(r.reg[1], -500);
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
+}
+
+static void step_timeout_reread(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_timeout(l, 2);
+  tm_link_fake_reply(l, 3, "1\r11,21,31,41,51,61,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
+  assert_int_equal(r.reply, -1);
+  assert_true(r.reg_known);
+  assert_int_equal(r.reg[0], 11);
+  assert_non_null(strstr(r.why, "no reply"));
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
+}
+
+static void step_timeout_then_lost(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  int32_t reg[TM_NMOTORS];
+  tm_link_fake_timeout(l, 2);                  /* no reply to @STEP, none to @READ */
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_LOST);
+  assert_false(r.reg_known);
+  assert_false(tm_proto_registers(p, reg));
+  assert_non_null(strstr(r.why, "position unknown"));
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
+}
+
+static void step_garbage(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "\x7f?E\r");
+  tm_link_fake_reply(l, 3, "1\r1,2,3,4,5,6,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
+  assert_non_null(strstr(r.why, "garbled"));
+  assert_int_equal(r.reg[5], 6);
+}
+
+static void step_overlong_garbage(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  char junk[400];
+  memset(junk, 'x', sizeof junk - 1);
+  junk[sizeof junk - 1] = '\0';
+  tm_link_fake_reply(l, 2, junk);               /* no CR at all */
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_LOST);
+  assert_non_null(strstr(r.why, "garbled"));
+}
+
+static void step_short_reads(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_max_read(l, 1);
+  tm_link_fake_reply(l, 2, "2\r");
+  tm_link_fake_reply(l, 3, "1\r-1,-2,-3,-4,-5,-6,0\r");
+  assert_int_equal(tm_proto_step(p, 100, MOVE, 3, &r), TM_PROTO_STOPPED);
+  assert_int_equal(r.reg[3], -4);
+  assert_non_null(strstr(tm_link_fake_sent(l), "@STEP 100,0,-1095,-524,0,0,-524,3\r"));
+}
+
+static void step_split_reply_lf(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "\r\n");
+  tm_link_fake_reply(l, 2, "1");
+  tm_link_fake_reply(l, 2, "\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_OK);
+}
+
+static void step_unplugged(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_unplug(l, 2);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_LOST);
+  assert_non_null(strstr(r.why, "hangup"));
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
+}
+
+static void step_write_fails(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_fail_write(l, 2);
+  tm_link_fake_reply(l, 2, "1\r10,20,30,40,50,60,0\r");
+  /* the @STEP never left; @READ (write 2 again) is tried and answers */
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
+  assert_true(r.reg_known);
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 0);
+}
+
+static void step_late_reply_before_read(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_timeout(l, 2);
+  /* the arm answers the move late, then the @READ */
+  tm_link_fake_reply(l, 3, "1\r1\r5,5,5,5,5,5,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
+  assert_int_equal(r.reg[0], 5);
+}
+
+static void step_unknown_registers(void **state)
+{
+  char err[256];
+  tm_proto *p = tm_proto_open("fake:cold", err, sizeof err);
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  (void)state;
+  tm_link_fake_reply(l, 1, "1\r");
+  tm_link_fake_reply(l, 2, "1\r0,-1095,-524,0,0,-524,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_OK);
+  assert_int_equal(r.reg[1], -1095);              /* learnt from @READ */
+  tm_proto_close(p);
+}
+
+/* ---- other commands ------------------------------------------------------ */
+
+static void read_replies(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  int32_t reg[TM_NMOTORS];
+  int in = -1;
+  tm_link_fake_reply(l, 2, "1\r1,2,3,4,5,6,1794\r");
+  assert_int_equal(tm_proto_read(p, reg, &in), 0);
+  assert_int_equal(in, 1794);
+  tm_link_fake_reply(l, 3, "1\r1,2,three\r");
+  assert_int_equal(tm_proto_read(p, reg, &in), -1);
+  assert_non_null(strstr(tm_proto_error(p), "garbled"));
+  tm_link_fake_reply(l, 4, "1,2,3,4,5,6,0\r");    /* no status line */
+  assert_int_equal(tm_proto_read(p, reg, &in), -1);
+  tm_link_fake_reply(l, 5, "1\r1,2,3,4,5,99999,0\r");
+  assert_int_equal(tm_proto_read(p, reg, &in), -1);
+  assert_int_equal(tm_proto_read(p, reg, &in), -1);  /* silence */
+  assert_non_null(strstr(tm_proto_error(p), "no reply"));
+  assert_false(tm_proto_registers(p, reg));
+}
+
+static void reset_set_arm(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  int32_t reg[TM_NMOTORS];
+  tm_link_fake_reply(l, 2, "1\r");
+  assert_int_equal(tm_proto_reset(p), 1);
+  assert_true(tm_proto_registers(p, reg));
+  assert_int_equal(reg[1], 0);
+  tm_link_fake_reply(l, 3, "1\r");
+  assert_int_equal(tm_proto_arm(p, '#'), 1);
+  tm_link_fake_reply(l, 4, "1\r");
+  assert_int_equal(tm_proto_set(p), 1);
+  assert_false(tm_proto_registers(p, reg));       /* the pendant has it now */
+  assert_int_equal(tm_proto_reset(p), -1);        /* silence */
+  assert_string_equal(tm_link_fake_sent(l), "@READ\r@RESET\r@ARM #\r#SET\r#RESET\r");
+}
+
+static void close_grip(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\r");
+  tm_link_fake_reply(l, 3, "1\r10,20,30,40,50,400,0\r");
+  assert_int_equal(tm_proto_close_grip(p, &r), TM_PROTO_OK);
+  assert_int_equal(r.reg[5], 400);
+  assert_string_equal(tm_link_fake_sent(l), "@READ\r@CLOSE\r@READ\r");
+}
+
+static void run_program(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "2\r");
+  tm_link_fake_reply(l, 3, "1\r0,1,0,0,0,0,1792\r");
+  assert_int_equal(tm_proto_run(p, 0, 1000, &r), TM_PROTO_STOPPED);
+  assert_int_equal(r.reg[1], 1);
+}
+
+static void qwrite_qdump(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  int16_t w[TM_PROG_WORDS] = { 8705, -18176, 244, -3072, -1280, 253, -768 };
+  static int16_t prog[TM_PROG_STEPS][TM_PROG_WORDS];
+  char dump[8192], *d = dump;
+  tm_link_fake_reply(l, 2, "1\r");
+  assert_int_equal(tm_proto_qwrite(p, 1, w), 1);
+  assert_non_null(strstr(tm_link_fake_sent(l), "@QWRITE 1,8705,-18176,244,-3072,-1280,253,-768\r"));
+  tm_link_fake_reply(l, 3, "0\r");
+  assert_int_equal(tm_proto_qwrite(p, 200, w), 0);
+  d += sprintf(d, "1\r");
+  for (int s = 0; s < TM_PROG_STEPS; s++)
+    d += sprintf(d, s == 1 ? "%d,8705,-18176,244,-3072,-1280,253,-768\r" : "%d,0,0,0,0,0,0,0\r", s);
+  tm_link_fake_reply(l, 4, dump);
+  assert_int_equal(tm_proto_qdump(p, prog), TM_PROG_STEPS);
+  assert_memory_equal(prog[1], w, sizeof w);
+  tm_link_fake_reply(l, 5, "1\r0,0,0,0,0,0,0,0\r1,0,0,0,0,0,0\r");   /* short step */
+  assert_int_equal(tm_proto_qdump(p, prog), -1);
+  assert_non_null(strstr(tm_proto_error(p), "garbled step 1"));
+  tm_link_fake_reply(l, 6, "1\r0,0,0,0,0,0,0,0\r");                  /* stops early */
+  assert_int_equal(tm_proto_qdump(p, prog), -1);
+  assert_non_null(strstr(tm_proto_error(p), "no step 1"));
+}
+
+static void open_errors(void **state)
+{
+  char err[256];
+  (void)state;
+  assert_null(tm_proto_open("", err, sizeof err));
+  assert_null(tm_proto_open("tty:/nonexistent/tty", err, sizeof err));
+  assert_non_null(strstr(err, "cannot open"));
+  assert_null(tm_proto_open("tty:/dev/null", err, sizeof err));
+  assert_non_null(strstr(err, "not a terminal"));
+  assert_string_equal(tm_link_kind_for("fake:x"), "fake");
+  assert_string_equal(tm_link_kind_for("sp:/dev/ttyS0"), "sp");
+  assert_string_equal(tm_link_kind_for("tty:/dev/ttyS0"), "tty");
+  assert_string_equal(tm_link_kind_for("/dev/pts/0"), "tty");
+  assert_string_equal(tm_link_kind_for("/dev/ttyUSB77"), "sp");   /* missing: sp reports */
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(format_step),
+    cmocka_unit_test(parse_ints),
+    cmocka_unit_test(pack_words),
+    cmocka_unit_test(timing_model),
+    cmocka_unit_test_setup_teardown(step_reply_1, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_reply_2_stop_key, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_reply_0_refused, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_timeout_reread, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_timeout_then_lost, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_garbage, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_overlong_garbage, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_short_reads, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_split_reply_lf, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_unplugged, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_write_fails, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_late_reply_before_read, setup, teardown),
+    cmocka_unit_test(step_unknown_registers),
+    cmocka_unit_test_setup_teardown(read_replies, setup, teardown),
+    cmocka_unit_test_setup_teardown(reset_set_arm, setup, teardown),
+    cmocka_unit_test_setup_teardown(close_grip, setup, teardown),
+    cmocka_unit_test_setup_teardown(run_program, setup, teardown),
+    cmocka_unit_test_setup_teardown(qwrite_qdump, setup, teardown),
+    cmocka_unit_test(open_errors),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
