@@ -1,0 +1,84 @@
+/*  motion.pl -- the one interface every motion primitive goes through.
+
+    The rule base (planner.pl) decides *what* happens; it never prints,
+    writes files or talks to a serial port itself.  It reports each step as
+    an event, and performs each arm motion through the actuator:
+
+      - events go to every listener, in registration order: the console
+        report (console.pl), the MOVES.MIC log (miclog.pl), and anything a
+        user or test adds with motion_add_listener/2;
+      - motions go to the actuator, which is the real arm through CALC when
+        connected(yes) (robot.pl), and "always succeeds" offline.  The
+        actuator answers where the arm really ended, so the world model
+        follows the arm, not the plan.
+
+    Events (points are p(X,Y,Z,Pitch,Roll,Grip)):
+      say(Format, Args)              a line of the task report
+      summary(Format, Args)          a task's completion line
+      comment(Kind, Format, Args)    a MOVES.MIC comment, Kind plain|correction
+      task_started(Goal)             a user task began (outermost call)
+      moved(From, To, Held)          the arm moved
+      opened(From, To)               the gripper opened (MIC `open`)
+      gripped(From, To, Width)       the gripper closed on Width (MIC `grip`)
+      rotated(Degrees, Held, From, To)
+      log_started(File)              saveMoves began logging at the arm's point
+*/
+
+:- module(motion,
+          [ motion_add_listener/2,        % +Id, :Goal
+            motion_remove_listener/1,     % +Id
+            motion_notify/1,              % +Event
+            motion_set_actuator/1,        % :Goal or none
+            motion_actuate/4              % +From, +To, +Speed, -Outcome
+          ]).
+
+:- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:).
+
+:- dynamic listener/2, actuator/1.
+
+%!  motion_add_listener(+Id, :Goal) is det.
+%
+%   call(Goal, Event) runs for every event.  Re-adding an Id replaces it.
+motion_add_listener(Id, Goal) :-
+    retractall(listener(Id, _)),
+    assertz(listener(Id, Goal)).
+
+motion_remove_listener(Id) :-
+    retractall(listener(Id, _)).
+
+%!  motion_notify(+Event) is det.
+%
+%   A listener that fails or raises is reported and does not stop the
+%   others or the task.
+motion_notify(Event) :-
+    forall(listener(Id, G),
+           (   catch(call(G, Event), E,
+                     print_message(warning, format("listener ~w: ~q", [Id, E])))
+           ->  true
+           ;   true
+           )).
+
+%!  motion_set_actuator(:Goal) is det.
+%
+%   call(Goal, From, To, Speed, Outcome) performs a motion.  `none` (or
+%   Module:none) returns to offline planning.
+motion_set_actuator(_:none) :- !,
+    retractall(actuator(_)).
+motion_set_actuator(G) :-
+    retractall(actuator(_)),
+    assertz(actuator(G)).
+
+%!  motion_actuate(+From, +To, +Speed, -Outcome) is det.
+%
+%   Outcome is ok, rejected(Reason), stopped(ActualPoint) or lost(Reason).
+motion_actuate(From, To, Speed, Outcome) :-
+    (   actuator(G)
+    ->  catch(call(G, From, To, Speed, Outcome0), E,
+              ( exception_text(E, Text), Outcome0 = lost(Text) )),
+        (   nonvar(Outcome0) -> Outcome = Outcome0 ; Outcome = lost('actuator gave no answer') )
+    ;   Outcome = ok
+    ).
+
+exception_text(error(robot(Msg), _), Msg) :- !.
+exception_text(E, Text) :-
+    format(atom(Text), "~q", [E]).

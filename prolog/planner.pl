@@ -1,0 +1,999 @@
+/*  planner.pl -- the MIC Planner: the rule base of thesis §3.2 and Table 3-1.
+
+    Users type the thesis's predicates at the Prolog toplevel; the RVG
+    shell calls the same predicates through the C interface.  Tasks are
+    decomposed as the thesis describes (§3.2.4, §3.2.5):
+
+        stack/assemble -> fetchFromTo/putOn/mate/fasten
+        fetchFromTo    -> fetch + placeAt
+        fetch          -> (clear top) (clear gripper) approach + grip
+        placeAt        -> approach + unGrip + depart
+        approach       -> depart, move above, (resolve a collision), move to
+        depart/moveArm/grip/unGrip/rotateGripper  -> one motion each
+
+    Conflicts are handled as §3.2.4 and Appendix F tell it: under the
+    "assembly flag" motionCommand(assemble, First, Second) the object First
+    must occupy its destination, so whatever is found there is cleared to
+    the collide stack after the gripper's object is stored on the clear
+    stack; otherwise an object is placed passively on top of what it finds.
+    The tops of objects to be fetched are cleared after asking the user.
+
+    Every motion goes through motion.pl (one interface, with the actuator
+    and the listeners); the rule base makes no I/O decision itself.  The
+    current world is one term (world.pl) replaced after every motion, so a
+    task that fails midway leaves the world as the arm really left it.
+*/
+
+:- module(planner,
+          [ stack/4,                      % +A, +B, +C, +[X,Y,Z]
+            assemble/3,                   % +A, +B, +[X,Y,Z]
+            putOn/2,                      % +A, +B
+            fetchFromTo/2,                % +A, +[X,Y,Z]
+            mate/2,                       % +A, +B
+            fasten/2,                     % +A, +B
+            fetch/1,                      % +Object
+            placeAt/1,                    % +[X,Y,Z]
+            approach/1,                   % +[X,Y,Z]
+            depart/0,
+            depart/1,                     % -DistReturned
+            moveArm/1,                    % +[X,Y,Z]
+            rotateGripper/1,              % +Degrees
+            grip/0,
+            unGrip/0,
+            world/0,
+            remove/1,                     % +Object
+            insert/1,                     % +Object
+            insert/3,                     % +Object, +[X,Y,Z], +[L,W,H]
+            speed/1,                      % +0..15
+            connected/1,                  % +yes/no
+            robotPort/1,                  % +Path
+            saveMoves/1,                  % +yes/no/File
+            traceMoves/1,                 % +yes/no
+            autoAnswer/1,                 % +yes/no/ask
+            safePlacement/1,              % +yes/no
+            help/0,
+            initialize/0,
+            initialize/1,                 % +WorldFile
+            exitsys/0,
+            loc/3,                        % ?Object, ?[X,Y,Z], ?[Pitch,Roll,Grip]
+            feat/2,                       % ?Object, ?[L,W,H]
+            holding/1,                    % ?Object
+            arm/2,                        % ?[X,Y,Z], ?[Pitch,Roll,Grip]
+            attr/3,                       % ?Object, ?Key, ?Value
+            set_attr/3,                   % +Object, +Key, +Value
+            clear_attr/2,                 % +Object, +Key
+            last_failure/1,               % -Reason
+            motionCommand/3,              % the assembly flag (thesis name)
+            current_world/1,              % -World (world.pl term)
+            set_world/1                   % +World
+          ]).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(error)).
+:- use_module(world).
+:- use_module(motion).
+:- use_module(console).
+:- use_module(miclog).
+:- use_module(ask).
+:- use_module(render).
+:- use_module(worldfile).
+
+:- dynamic
+    current_world_/1,       % the world term
+    setting/2,              % speed, auto_answer, safe_placement, connected, port
+    motionCommand/3,        % motionCommand(assemble, First, Second)
+    in_task/0,              % a user task is running (outermost call only reports)
+    last_failure_/1,        % the reason of the last failed task
+    reserved/1,             % boxes that clearing must not fill
+    robot_state/1,          % unknown | loaded | absent
+    planner_dir/1.
+
+:- prolog_load_context(directory, D), retractall(planner_dir(_)), assertz(planner_dir(D)).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Constants of the cell (§3.2.4) and of the arm.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+clear_stack([2,-5,0]).
+collide_stack([2,5,0]).
+open_width(3).
+safe_height(5).              % depart raises the arm at least to here
+safe_margin(1).              % ... and at least this far above every top
+
+default_setting(speed, 10).
+default_setting(auto_answer, ask).
+default_setting(safe_placement, no).
+default_setting(connected, no).
+
+setting_value(K, V) :-
+    (   setting(K, V0) -> V = V0 ; default_setting(K, V) ).
+
+set_setting(K, V) :-
+    retractall(setting(K, _)), assertz(setting(K, V)).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   The current world.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  current_world(-W) is det.
+current_world(W) :-
+    (   current_world_(W0) -> W = W0 ; world_initial(W), set_world(W) ).
+
+%!  set_world(+W) is det.
+set_world(W) :-
+    retractall(current_world_(_)), assertz(current_world_(W)).
+
+cw(W) :- current_world(W).
+
+held(H) :- cw(W), world_held(W, H).
+
+loc(O, L, Ori) :- cw(W), world_object(W, O, L, Ori, _).
+feat(O, F) :- cw(W), world_object(W, O, _, _, F).
+holding(H) :- held(H).
+arm(L, O) :- cw(W), world_arm(W, L, O).
+
+attr(O, K, V) :-
+    cw(W), world_object_attrs(W, O, As), member(K-V, As).
+
+set_attr(O, K, V) :-
+    must_be(atom, O), must_be(atom, K),
+    must_exist(O),
+    cw(W0), world_update_object(W0, O, put_attr(K, V), W), set_world(W).
+
+clear_attr(O, K) :-
+    cw(W0), world_update_object(W0, O, del_attr(K), W), set_world(W).
+
+put_attr(K, V, obj(N,L,O,F,As0), obj(N,L,O,F,As)) :-
+    (   selectchk(K-_, As0, As1) -> true ; As1 = As0 ),
+    append(As1, [K-V], As).
+del_attr(K, obj(N,L,O,F,As0), obj(N,L,O,F,As)) :-
+    exclude([K1-_]>>(K1 == K), As0, As).
+
+last_failure(R) :- last_failure_(R).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Reports.  Everything the rule base says is an event (motion.pl).
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+say(F, As) :- motion_notify(say(F, As)).
+summary(F, As) :- motion_notify(summary(F, As)).
+comment(F, As) :- motion_notify(comment(plain, F, As)).
+correction(F, As) :- motion_notify(comment(correction, F, As)).
+
+%!  fail_task(+Format, +Args)
+%
+%   Ends the running task with a one-line reason.
+fail_task(F, As) :-
+    maplist(display_arg, As, Ds),
+    format(atom(R), F, Ds),
+    throw(planner_failure(R, [])).
+
+%!  user_task(+Goal, :Body) is semidet.
+%
+%   The boundary of every user-facing predicate.  Only the outermost call
+%   reports: it tells the listeners a task started, turns a failure into
+%   one line (and the steps left undone), and always drops the assembly
+%   flag.  Inner calls just run.
+user_task(Goal, Body) :-
+    (   in_task
+    ->  call(Body)
+    ;   setup_call_cleanup(
+            assertz(in_task),
+            run_user_task(Goal, Body),
+            ( retractall(in_task), retractall(motionCommand(_,_,_)),
+              retractall(reserved(_)) ))
+    ).
+
+run_user_task(Goal, Body) :-
+    motion_notify(task_started(Goal)),
+    catch(( once(Body) -> Ok = true ; Ok = false ),
+          planner_failure(R, Undone),
+          ( report_failure(R, Undone), Ok = failed )),
+    (   Ok == true
+    ->  true
+    ;   Ok == false
+    ->  goal_text(Goal, T), report_failure(T, []), fail
+    ;   fail
+    ).
+
+report_failure(R, Undone) :-
+    retractall(last_failure_(_)), assertz(last_failure_(R)),
+    format("Task failed: ~w.~n", [R]),
+    (   Undone == []
+    ->  true
+    ;   maplist(goal_text, Undone, Ts),
+        atomic_list_concat(Ts, ', ', U),
+        format("Left undone: ~w.~n", [U])
+    ).
+
+goal_text(G, T) :-
+    (   compound(G)
+    ->  compound_name_arguments(G, N, As),
+        maplist(display_arg, As, Ds),
+        maplist([D, X]>>format(atom(X), "~w", [D]), Ds, Xs),
+        atomic_list_concat(Xs, ', ', Inner),
+        format(atom(T), "~w(~w)", [N, Inner])
+    ;   format(atom(T), "~w", [G])
+    ).
+
+%!  run_steps(+Steps) is det.
+%
+%   Runs a task's subtasks in order.  On failure the reason travels up
+%   with the subtasks not done: the failing one (or what an inner task
+%   left undone of it) and the rest.
+run_steps([]).
+run_steps([S|Ss]) :-
+    catch(step(S), planner_failure(R, U0),
+          ( ( U0 == [] -> U1 = [S] ; U1 = U0 ),
+            append(U1, Ss, U),
+            throw(planner_failure(R, U)) )),
+    run_steps(Ss).
+
+step(fetchFromTo(A, L)) :- fetchFromTo_(A, dest(L), task).
+step(putOn(A, B))       :- putOn_(A, B).
+step(mate(A, B))        :- mate_(A, B).
+step(fasten(A, B))      :- fasten_(A, B).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Checks at the boundary: what can be checked before the first motion.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+object_arg(O) :-
+    (   atom(O) -> must_exist(O)
+    ;   fail_task("~q is not an object name", [O])
+    ).
+
+must_exist(O) :-
+    (   cw(W), world_object(W, O, _, _, _) -> true
+    ;   fail_task("there is no object ~w in the world", [O])
+    ).
+
+location_arg(L0, L) :-
+    (   is_list(L0), length(L0, 3), maplist(number, L0)
+    ->  L = L0
+    ;   fail_task("~q is not a location [X,Y,Z]", [L0])
+    ).
+
+distinct(A, B) :-
+    (   A == B -> fail_task("~w cannot be used with itself", [A]) ; true ).
+
+%!  reachable(+Loc) is det.
+%
+%   The destination and the safe point above it are within the arm's
+%   range, for the arm's present pitch, roll and grip.
+reachable([X,Y,Z]) :-
+    arm_point(p(_,_,_,P,R,G)),
+    point_check(p(X,Y,Z,P,R,G)),
+    safe_z(S0), S is max(S0, Z + 1),
+    point_check(p(X,Y,S,P,R,G)).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Range checking.  The planner's own check is the simple one the thesis
+   describes (§3.2.1); CALC's kinematics (robot.pl, when calc.so is
+   built) check joint limits exactly before anything is sent.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+point_check(Pt) :-
+    (   point_problem(Pt, Why)
+    ->  Pt = p(X,Y,Z,_,_,_),
+        fail_task("~w is out of range: ~w", [[X,Y,Z], Why])
+    ;   true
+    ).
+
+point_problem(Pt, Why) :-
+    (   simple_problem(Pt, Why0) -> Why = Why0
+    ;   robot_loaded, robot:robot_check(Pt, rejected(Why0)) -> Why = Why0
+    ).
+
+simple_problem(p(X,Y,Z,P,R,G), Why) :-
+    Rr is sqrt(X*X + Y*Y),
+    Pr is P*pi/180,
+    R0 is Rr - 3.8*cos(Pr), Z0 is Z - 3.8*sin(Pr) - 7.625,
+    D is sqrt(R0*R0 + Z0*Z0),
+    (   Z < -1.0e-6             -> Why = 'below the table'
+    ;   G < -1.0e-6             -> Why = 'beyond the gripper range (0 to 3 in)'
+    ;   G > 3 + 1.0e-6          -> Why = 'beyond the gripper range (0 to 3 in)'
+    ;   abs(R) > 360 + 1.0e-6   -> Why = 'beyond the roll range (+-360 degrees)'
+    ;   abs(P) > 90 + 1.0e-6    -> Why = 'beyond the pitch range (+-90 degrees)'
+    ;   Rr < 2.25               -> Why = 'too close to the body'
+    ;   X < -1.0e-6             -> Why = 'beyond the base range (+-90 degrees)'
+    ;   D > 14 + 1.0e-9         -> Why = 'beyond reach'
+    ).
+
+robot_loaded :-
+    (   robot_state(S) -> S == loaded
+    ;   planner_dir(D),
+        directory_file_path(D, 'robot.pl', F),
+        (   exists_file(F),
+            catch(( use_module(F), robot:robot_available ), E,
+                  ( print_message(warning, E), fail ))
+        ->  assertz(robot_state(loaded))
+        ;   assertz(robot_state(absent)), fail
+        )
+    ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Motion primitives: the only place the arm moves.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+arm_point(p(X,Y,Z,P,R,G)) :-
+    cw(W),
+    (   world_arm(W, [X,Y,Z], [P,R,G]) -> true
+    ;   fail_task("the arm's position is unknown after a fault on the serial line; re-synchronise with connected(yes)", [])
+    ).
+
+%!  perform(+Kind, +To) is det.
+%
+%   Kind is move, open, grip(Width) or rotate(Degrees).  Checks the target,
+%   has the actuator move the arm, makes the world follow the arm to where
+%   it really stopped, then tells the listeners.
+perform(Kind, To) :-
+    arm_point(From),
+    point_check(To),
+    setting_value(speed, Speed),
+    motion_actuate(From, To, Speed, Outcome),
+    outcome(Outcome, Kind, From, To).
+
+outcome(ok, Kind, From, To) :-
+    arrive(Kind, To),
+    held(H),
+    event(Kind, From, To, H, E),
+    motion_notify(E).
+outcome(rejected(Why), _, _, p(X,Y,Z,_,_,_)) :-
+    fail_task("CALC refused to move to ~w: ~w", [[X,Y,Z], Why]).
+outcome(stopped(Actual), _, From, p(X,Y,Z,_,_,_)) :-
+    arrive(move, Actual),
+    held(H),
+    motion_notify(moved(From, Actual, H)),
+    Actual = p(AX,AY,AZ,_,_,_),
+    fail_task("the arm stopped at ~w before reaching ~w (STOP key)", [[AX,AY,AZ], [X,Y,Z]]).
+outcome(lost(Why), _, _, _) :-
+    cw(W0), world_set_arm_unknown(W0, W), set_world(W),
+    fail_task("lost contact with the arm (~w); its position is unknown until connected(yes)", [Why]).
+
+arrive(Kind, p(X,Y,Z,P,R,G)) :-
+    cw(W0),
+    world_set_arm(W0, [X,Y,Z], [P,R,G], W1),
+    (   Kind = rotate(D), world_held(W1, H), H \== nothing
+    ->  world_update_object(W1, H, roll_by(D), W)
+    ;   W = W1
+    ),
+    set_world(W).
+
+roll_by(D, obj(N,L,[P,R0,G],F,A), obj(N,L,[P,R,G],F,A)) :- R is R0 + D.
+
+event(move, From, To, H, moved(From, To, H)).
+event(open, From, To, _, opened(From, To)).
+event(grip(Wd), From, To, _, gripped(From, To, Wd)).
+event(rotate(D), From, To, H, rotated(D, H, From, To)).
+
+move_arm([X,Y,Z]) :-
+    arm_point(p(_,_,_,P,R,G)),
+    perform(move, p(X,Y,Z,P,R,G)).
+
+%!  safe_z(-Z) is det.
+%
+%   The height for travelling: 5 in (the thesis's depart), or 1 in above
+%   the highest top in the cell when a stack is taller than that.
+safe_z(S) :-
+    cw(W), world_held(W, H),
+    world_max_top(W, H, Top),
+    safe_height(S0), safe_margin(M),
+    S is max(S0, Top + M).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   ARM MOTION CMDS (Table 3-1)
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+depart_(Dist) :-
+    comment("PREDICATE: Depart", []),
+    say("==Departing arm==", []),
+    arm_point(p(X,Y,Z,_,_,_)),
+    safe_z(S),
+    (   Z < S - 1.0e-6
+    ->  move_arm([X,Y,S]), Dist is S - Z
+    ;   Dist = 0
+    ).
+
+%!  approach_(+Loc, +Mode) is det.
+%
+%   Mode fetch: going to grip an object at Loc; place: putting the held
+%   object down at a task's destination (collisions are resolved here);
+%   auto: putting it at a spot the planner chose (stacks, NearBy).
+approach_(L, Mode) :-
+    comment("PREDICATE: Approach Location", []),
+    depart_(_),
+    say("==Moving Above Drop Point==", []),
+    safe_z(S), L = [X,Y,_],
+    move_arm([X,Y,S]),
+    say("==Moving arm TO Drop Point==", []),
+    drop_point(Mode, L, L1),
+    open_if_empty,
+    move_arm(L1).
+
+open_if_empty :-
+    held(H), arm_point(p(_,_,_,_,_,G)), open_width(O),
+    (   H == nothing, G < O - 1.0e-6 -> unGrip_ ; true ).
+
+drop_point(fetch, L, L).
+drop_point(auto, L, L1) :-
+    held(H), cw(W),
+    world_landing(W, L, H, L0),
+    (   setting_value(safe_placement, yes), \+ placement_safe(H, L0)
+    ->  free_spot(H, L, L1),
+        say("  ~w is not free: placing ~w at ~w instead.", [L0, H, L1])
+    ;   L1 = L0
+    ).
+drop_point(place, L, L1) :-
+    held(H),
+    (   H \== nothing, motionCommand(assemble, H, _)
+    ->  enforce_clear(L, H), L1 = L
+    ;   H \== nothing, setting_value(safe_placement, yes)
+    ->  cw(W), world_landing(W, L, H, L1),
+        enforce_clear(L1, H)
+    ;   cw(W), world_landing(W, L, H, L1)
+    ).
+
+%!  offenders(+Loc, +Held, -Names) is det.
+%
+%   What must leave Loc before Held may occupy it: the object holding the
+%   point (the thesis's test), or with safePlacement(yes) every object
+%   sharing volume with Held's box there or making it rest on two.
+offenders(L, H, Os) :-
+    cw(W),
+    (   setting_value(safe_placement, yes)
+    ->  world_object(W, H, _, Ori, Feat),
+        box_at(Feat, Ori, L, Box),
+        world_box_offenders(W, Box, H, Os)
+    ;   findall(O, world_point_occupant(W, L, H, O), Os0),
+        list_to_set(Os0, Os)
+    ).
+
+enforce_clear(L, H) :-
+    offenders(L, H, Os),
+    (   Os = [O|_]
+    ->  say("**** Collision Warning: ~w found at ~w ****", [O, L]),
+        say("Clearing ~w.", [L]),
+        correction("CORRECTION PREDICATE: Clear Space", []),
+        cw(W), world_object(W, H, _, Ori, Feat), box_at(Feat, Ori, L, Box),
+        setup_call_cleanup(asserta(reserved(Box)),
+                           clear_space(L, H, 20),
+                           retract(reserved(Box))),
+        restore_gripper(H, L)
+    ;   true
+    ).
+
+clear_space(L, H, N) :-
+    offenders(L, H, Os),
+    (   Os == []
+    ->  true
+    ;   N =< 0
+    ->  fail_task("cannot clear ~w", [L])
+    ;   Os = [O|_],
+        fetch_(O),
+        collide_stack(C),
+        auto_spot(C, O, Spot),
+        placeAt_(Spot, auto),
+        N1 is N - 1,
+        clear_space(L, H, N1)
+    ).
+
+restore_gripper(H, L) :-
+    say("---->Restoring previous gripper object<----", []),
+    correction("CORRECTION PREDICATE: Restore Gripper Object", []),
+    (   held(H)
+    ->  true
+    ;   loc(H, SL, _),
+        approach_(SL, fetch),
+        grip_
+    ),
+    approach_(L, place).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Spots chosen by the planner, and safePlacement(yes).
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  auto_spot(+Nominal, +Moved, -Spot) is det.
+%
+%   Where Moved goes when the planner puts it on the clear stack, the
+%   collide stack or NearBy.  By default the nominal spot (objects then
+%   stack passively there).  With safePlacement(yes), the nominal spot if
+%   Moved would rest safely on what is there, else the nearest free spot.
+auto_spot(Nominal, Moved, Spot) :-
+    (   setting_value(safe_placement, yes)
+    ->  cw(W), world_landing(W, Nominal, Moved, L0),
+        (   placement_safe(Moved, L0) -> Spot = Nominal
+        ;   free_spot(Moved, Nominal, Spot)
+        )
+    ;   Spot = Nominal
+    ).
+
+placement_safe(O, L) :-
+    cw(W), world_object(W, O, _, Ori, Feat),
+    box_at(Feat, Ori, L, Box),
+    world_box_free(W, Box, O),
+    \+ ( reserved(R), boxes_overlap(Box, R) ),
+    \+ simple_problem_at(L).
+
+simple_problem_at([X,Y,Z]) :-
+    arm_point(p(_,_,_,P,R,G)),
+    (   point_problem(p(X,Y,Z,P,R,G), _)
+    ;   safe_z(S0), S is max(S0, Z+1), point_problem(p(X,Y,S,P,R,G), _)
+    ).
+
+%!  free_spot(+Moved, +Near, -Spot) is det.
+%
+%   The nearest spot on the table, on rings of 0.25 in around Near, where
+%   Moved's footprint touches no other object and the arm can reach.
+free_spot(O, [X0,Y0|_], Spot) :-
+    cw(W), world_object(W, O, _, Ori, Feat),
+    (   between(0, 48, K), Rad is K*0.25,
+        ( K =:= 0 -> NA = 1 ; NA is max(8, 4*K) ),
+        between(1, NA, I),
+        A is 2*pi*I/NA,
+        X1 is round((X0 + Rad*cos(A))*100)/100,
+        Y1 is round((Y0 + Rad*sin(A))*100)/100,
+        box_at(Feat, Ori, [X1,Y1,0], Box),
+        \+ ( world_object_box(W, N, B), N \== O, footprints_overlap(Box, B) ),
+        \+ ( reserved(R), footprints_overlap(Box, R) ),
+        \+ simple_problem_at([X1,Y1,0])
+    ->  Spot = [X1,Y1,0]
+    ;   fail_task("no free spot on the table near ~w for ~w", [[X0,Y0], O])
+    ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   OBJECT tasks
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+fetch_(O) :-
+    comment("PREDICATE: Fetch ~w", [O]),
+    must_exist(O),
+    (   held(O)
+    ->  true
+    ;   clear_top_of(O, nothing),
+        (   held(H), H \== nothing -> clear_gripper(O) ; true ),
+        loc(O, L, _),
+        approach_(L, fetch),
+        grip_
+    ).
+
+%!  clear_top_of(+Object, +Keep) is det.
+%
+%   Asks to clear, and clears, whatever rests on Object (except Keep),
+%   one object at a time; the offending object goes to the collide stack,
+%   or NearBy when Object itself stands in the collide stack.
+clear_top_of(O, Keep) :-
+    cw(W), world_on_top_of(W, O, Tops0),
+    held(H), exclude([T]>>(T == H ; T == Keep), Tops0, Tops),
+    (   Tops = [T|_]
+    ->  say("  ~w has ~w on top of it.", [O, T]),
+        format(atom(Q), "  Want to clear the top of ~w (y or n)?", [O]),
+        setting_value(auto_answer, Mode),
+        (   ask_yes_no(Mode, Q)
+        ->  correction("CORRECTION PREDICATE: Clear Top Of ~w", [O]),
+            top_spot(O, T, Spot),
+            fetchFromTo_(T, dest(Spot), auto),
+            clear_top_of(O, Keep)
+        ;   fail_task("~w has ~w on top of it and its top was not cleared", [O, T])
+        )
+    ;   true
+    ).
+
+top_spot(O, T, Spot) :-
+    cw(W), collide_stack(C),
+    world_object_box(W, O, Box),
+    (   C = [CX,CY,_],
+        Box = box(X0,X1,Y0,Y1,_,_),
+        CX >= X0, CX =< X1, CY >= Y0, CY =< Y1
+    ->  nearby_spot(W, O, T, S0)
+    ;   S0 = C
+    ),
+    auto_spot(S0, T, Spot).
+
+clear_gripper(For) :-
+    correction("CORRECTION PREDICATE: Clear Gripper Of Object ~w", [For]),
+    held(H), clear_stack(C),
+    auto_spot(C, H, Spot),
+    say("---->Storing object in gripper at ~w<----", [Spot]),
+    approach_(Spot, auto),
+    unGrip_,
+    depart_(_).
+
+%!  fetchFromTo_(+Object, +Dest, +Purpose) is det.
+%
+%   Dest is dest([X,Y,Z]) or on(Other): "on Other" follows Other should
+%   clearing Object's top move it.
+fetchFromTo_(A, Dest, Purpose) :-
+    dest_point(Dest, L0),
+    say("SUB TASK: FETCH FROM TO. Fetching ~w and placing at ~w.", [A, L0]),
+    comment("SUB TASK: Fetch ~w TO Location", [A]),
+    fetch_(A),
+    dest_point(Dest, L),
+    placeAt_(L, Purpose).
+
+dest_point(dest(L), L).
+dest_point(on(B), L) :- loc(B, L, _).
+
+placeAt_(L, Purpose) :-
+    comment("PREDICATE: Place At Location", []),
+    (   Purpose == auto -> Mode = auto ; Mode = place ),
+    approach_(L, Mode),
+    unGrip_,
+    depart_(_).
+
+putOn_(A, B) :-
+    say("SUB TASK: PUT ON. Put ~w on ~w.", [A, B]),
+    comment("SUB TASK: Put ~w ON ~w", [A, B]),
+    must_exist(A), must_exist(B), distinct(A, B),
+    (   cw(W0), world_rests_on(W0, A, B), \+ held(A)
+    ->  true
+    ;   clear_top_of(B, A),
+        fetchFromTo_(A, on(B), task),
+        (   cw(W), world_rests_on(W, A, B) -> true
+        ;   fail_task("~w did not come to rest on ~w", [A, B])
+        )
+    ).
+
+mate_(A, B) :-
+    say("SUB TASK: MATE. Mating ~w to ~w .", [A, B]),
+    comment("SUB TASK: Mate ~w TO ~w", [A, B]),
+    must_exist(A), must_exist(B), distinct(A, B),
+    cw(W),
+    (   world_rests_on(W, B, A) -> Top = B
+    ;   world_rests_on(W, A, B) -> Top = A
+    ;   putOn_(A, B), Top = A
+    ),
+    twist_(Top).
+
+twist_(X) :-
+    say("SUB TASK: TWIST. Twisting ~w.", [X]),
+    comment("SUB TASK: Twist ~w", [X]),
+    (   held(X)
+    ->  true
+    ;   held(nothing), arm_point(p(AX,AY,AZ,_,_,_)), loc(X, [X1,Y1,Z1], _),
+        same_number(AX, X1), same_number(AY, Y1), AZ >= Z1
+    ->  clear_top_of(X, nothing),
+        open_if_empty,
+        move_arm([X1,Y1,Z1]),
+        grip_
+    ;   fetch_(X)
+    ),
+    rotate_(90).
+
+fasten_(A, B) :-
+    say("SUB TASK: FASTEN. Fastening ~w to ~w .", [A, B]),
+    comment("SUB TASK: Fasten ~w TO ~w", [A, B]),
+    must_exist(A), must_exist(B), distinct(A, B),
+    cw(W0),
+    (   world_rests_on(W0, A, B) -> true
+    ;   fail_task("~w is not on top of ~w, so it cannot be fastened to it", [A, B])
+    ),
+    say("SUB TASK: MELT. Melting ~w to ~w.", [A, B]),
+    comment("SUB TASK: Melt ~w TO ~w (make one)", [A, B]),
+    world_melt(W0, A, B, W), set_world(W),
+    say("~w has been removed from the world.", [A]),
+    say("Now ~w is part of ~w.", [A, B]),
+    (   world_held(W, A) -> unGrip_, depart_(_) ; true ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Gripper primitives
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+unGrip_ :-
+    held(H),
+    say("Released Object: ~w", [H]),
+    arm_point(p(X,Y,Z,P,R,_)), open_width(O),
+    perform(open, p(X,Y,Z,P,R,O)),
+    release(H).
+
+%!  release(+Held) is det.
+%
+%   The released object comes to rest on what is below it (or the table).
+release(H) :-
+    cw(W0), world_set_held(W0, nothing, W1),
+    (   H \== nothing, world_object(W1, H, [X,Y,Z], _, _)
+    ->  world_support_level(W1, [X,Y,Z], H, Z1),
+        world_update_object(W1, H, set_loc([X,Y,Z1]), W)
+    ;   W = W1
+    ),
+    set_world(W).
+
+set_loc(L, obj(N,_,O,F,A), obj(N,L,O,F,A)).
+
+grip_ :-
+    arm_point(p(X,Y,Z,P,R,_)),
+    cw(W),
+    (   world_held(W, H), H \== nothing -> O = H
+    ;   world_object(W, O, L, _, _), same_point(L, [X,Y,Z]) -> true
+    ;   world_point_occupant(W, [X,Y,Z], nothing, O) -> true
+    ;   O = nothing
+    ),
+    say("Gripping Object: ~w", [O]),
+    (   O == nothing -> Wd = 0 ; world_object(W, O, _, [_,_,Wd], _) ),
+    perform(grip(Wd), p(X,Y,Z,P,R,Wd)),
+    (   O == nothing -> true
+    ;   cw(W1), world_set_held(W1, O, W2), set_world(W2)
+    ).
+
+rotate_(D) :-
+    comment("PREDICATE: Rotate Gripper", []),
+    arm_point(p(X,Y,Z,P,R0,G)),
+    R is R0 + D,
+    perform(rotate(D), p(X,Y,Z,P,R,G)).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   The user's predicates (Table 3-1)
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  stack(+A, +B, +C, +Loc) is semidet.
+%
+%   Stack A on B on C at Loc (§3.2.4, Appendix F).
+stack(A, B, C, L0) :-
+    user_task(stack(A,B,C,L0), stack_(A, B, C, L0)).
+
+stack_(A, B, C, L0) :-
+    (   ( A == B ; B == C ; C == A )
+    ->  fail_task("~w and ~w and ~w are not unique! Aborting", [A, B, C])
+    ;   true
+    ),
+    maplist(object_arg, [A,B,C]),
+    location_arg(L0, L),
+    reachable(L),
+    maplist(feat, [A,B,C], [[_,_,HA],[_,_,HB],[_,_,HC]]),
+    L = [X,Y,Z], Top is Z + HA + HB + HC,
+    reachable([X,Y,Top]),
+    say("STACKING: ~w ON ~w ON ~w at ~w.", [A, B, C, L]),
+    comment("MAIN TASK: Stack ~w ON ~w ON ~w", [A, B, C]),
+    setup_call_cleanup(
+        asserta(motionCommand(assemble, C, B)),
+        run_steps([fetchFromTo(C, L), putOn(B, C), putOn(A, B)]),
+        retractall(motionCommand(assemble, _, _))),
+    summary("Stack Operation: Completed.", []).
+
+%!  assemble(+A, +B, +Loc) is semidet.
+%
+%   Assemble A and B at Loc: fetch A there, fetch B there (onto A), mate,
+%   fasten B to A (Appendix A).
+assemble(A, B, L0) :-
+    user_task(assemble(A,B,L0), assemble_(A, B, L0)).
+
+assemble_(A, B, L0) :-
+    object_arg(A), object_arg(B), distinct(A, B),
+    location_arg(L0, L),
+    reachable(L),
+    say("Assembling ~w and ~w at ~w.", [A, B, L]),
+    comment("MAIN TASK: Assemble ~w TO ~w", [A, B]),
+    setup_call_cleanup(
+        asserta(motionCommand(assemble, A, B)),
+        run_steps([fetchFromTo(A, L), fetchFromTo(B, L), mate(A, B), fasten(B, A)]),
+        retractall(motionCommand(assemble, A, B))),
+    summary("Assembly Task: Completed.", []).
+
+putOn(A, B) :-
+    user_task(putOn(A,B),
+              ( object_arg(A), object_arg(B), distinct(A, B),
+                loc(B, [X,Y,Z], _), feat(B, [_,_,HB]), feat(A, [_,_,HA]),
+                T is Z + HB + HA, reachable([X,Y,T]),
+                putOn_(A, B) )).
+
+fetchFromTo(A, L0) :-
+    user_task(fetchFromTo(A,L0),
+              ( object_arg(A), location_arg(L0, L), reachable(L),
+                loc(A, LA, _), reachable(LA),
+                fetchFromTo_(A, dest(L), task) )).
+
+mate(A, B) :-
+    user_task(mate(A,B), ( object_arg(A), object_arg(B), distinct(A, B), mate_(A, B) )).
+
+fasten(A, B) :-
+    user_task(fasten(A,B), ( object_arg(A), object_arg(B), distinct(A, B), fasten_(A, B) )).
+
+fetch(O) :-
+    user_task(fetch(O), ( object_arg(O), loc(O, L, _), reachable(L), fetch_(O) )).
+
+placeAt(L0) :-
+    user_task(placeAt(L0), ( location_arg(L0, L), reachable(L), placeAt_(L, task) )).
+
+approach(L0) :-
+    user_task(approach(L0),
+              ( location_arg(L0, L), reachable(L),
+                ( held(nothing) -> Mode = fetch ; Mode = place ),
+                approach_(L, Mode) )).
+
+depart :- depart(_).
+depart(D) :- user_task(depart, depart_(D)).
+
+moveArm(L0) :-
+    user_task(moveArm(L0),
+              ( location_arg(L0, L), held(H),
+                (   H \== nothing, setting_value(safe_placement, yes),
+                    cw(W), world_object(W, H, _, Ori, Feat),
+                    box_at(Feat, Ori, L, Box),
+                    world_box_offenders(W, Box, H, [O|_])
+                ->  fail_task("moving ~w to ~w would push it into ~w", [H, L, O])
+                ;   true
+                ),
+                move_arm(L) )).
+
+rotateGripper(D) :-
+    user_task(rotateGripper(D),
+              ( number(D) -> rotate_(D) ; fail_task("~q is not a number of degrees", [D]) )).
+
+grip :- user_task(grip, grip_).
+unGrip :- user_task(unGrip, ( unGrip_ )).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   OTHER USER CMDS
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+world :-
+    cw(W), console_print_world(W).
+
+remove(O) :-
+    user_task(remove(O),
+              ( object_arg(O),
+                cw(W0),
+                (   world_on_top_of(W0, O, [T|_])
+                ->  fail_task("~w has ~w on top of it", [O, T])
+                ;   true
+                ),
+                world_remove_object(W0, O, W1),
+                (   world_held(W1, O) -> world_set_held(W1, nothing, W) ; W = W1 ),
+                set_world(W),
+                say("~w has been removed from the world.", [O]) )).
+
+%!  insert(+Object) is semidet.
+%
+%   Asks for the new object's location and features.
+insert(O) :-
+    user_task(insert(O),
+              ( atom(O)
+              ->  read_answer("  Location of ~w [X,Y,Z]? ", [O], L),
+                  read_answer("  Features of ~w [L,W,H]? ", [O], F),
+                  insert_(O, L, F)
+              ;   fail_task("~q is not an object name", [O])
+              )).
+
+read_answer(F, As, T) :-
+    format(F, As), flush_output,
+    read_line_to_string(user_input, S),
+    (   S == end_of_file -> fail_task("no answer (end of input)", []) ; true ),
+    (   stream_property(user_input, tty(true)) -> true ; format("~w~n", [S]) ),
+    catch(term_string(T, S), _, fail_task("cannot read ~q", [S])).
+
+%!  insert(+Object, +Loc, +Feat) is semidet.
+insert(O, L, F) :-
+    user_task(insert(O,L,F), insert_(O, L, F)).
+
+insert_(O, L0, F) :-
+    (   atom(O) -> true ; fail_task("~q is not an object name", [O]) ),
+    (   cw(W0), world_object(W0, O, _, _, _) -> fail_task("~w is already in the world", [O]) ; true ),
+    location_arg(L0, L),
+    (   is_list(F), length(F, 3), maplist([V]>>(number(V), V > 0), F)
+    ->  true
+    ;   fail_task("~q are not features [L,W,H] (positive numbers)", [F])
+    ),
+    F = [_,Wd,_], G is min(Wd, 3),
+    Ori = [-90,0,G],
+    box_at(F, Ori, L, Box),
+    cw(W),
+    (   world_box_offenders(W, Box, O, [X|_])
+    ->  fail_task("~w would overlap ~w", [O, X])
+    ;   L = [_,_,Z], world_support_level(W, L, O, S), \+ same_number(S, Z)
+    ->  fail_task("~w would float at ~w: nothing is under it", [O, L])
+    ;   true
+    ),
+    world_add_object(W, obj(O, L, Ori, F, []), W1),
+    set_world(W1),
+    say("~w inserted at ~w.", [O, L]).
+
+speed(N) :-
+    (   integer(N), between(0, 15, N)
+    ->  set_setting(speed, N)
+    ;   format("Task failed: speed must be an integer 0..15, not ~q.~n", [N]), fail
+    ).
+
+traceMoves(yes) :- !, console_set_trace(true), format("Move trace *ENABLED*.~n").
+traceMoves(no) :- !, console_set_trace(false), format("Move trace *DISABLED*.~n").
+traceMoves(X) :- domain_error(yes_or_no, X).
+
+saveMoves(no) :- !,
+    miclog_stop, format("Command output *DISABLED*.~n").
+saveMoves(yes) :- !,
+    saveMoves('MOVES.MIC').
+saveMoves(File) :-
+    must_be(atom, File),
+    format("Command output *ENABLED*.~n"),
+    (   arm_point(P) -> true ; P = p(5,0,0,-90,0,0) ),
+    miclog_start(File, P).
+
+autoAnswer(M) :-
+    must_be(oneof([yes,no,ask]), M),
+    set_setting(auto_answer, M).
+
+safePlacement(M) :-
+    must_be(oneof([yes,no]), M),
+    set_setting(safe_placement, M).
+
+robotPort(P) :-
+    must_be(atom, P),
+    set_setting(port, P).
+
+%!  connected(+YesNo) is semidet.
+%
+%   yes: open the port (robotPort/1, else $TEACHMOVER_PORT), read where
+%   the arm is, and from then on move it through CALC.  no: plan offline.
+connected(yes) :- !,
+    (   robot_loaded
+    ->  true
+    ;   format("Task failed: CALC is not available (build calc/calc.so with make).~n"), fail
+    ),
+    (   setting(port, Port) -> true
+    ;   getenv('TEACHMOVER_PORT', Port) -> true
+    ;   format("Task failed: no robot port: use robotPort(Path) or set TEACHMOVER_PORT.~n"), fail
+    ),
+    catch(( robot:robot_connect(Port), robot:robot_read(Pt) ), E,
+          ( motion:exception_text(E, T),
+            format("Task failed: cannot connect to ~w: ~w.~n", [Port, T]), fail )),
+    Pt = p(X,Y,Z,P,R,G),
+    cw(W0), world_set_arm(W0, [X,Y,Z], [P,R,G], W), set_world(W),
+    motion_set_actuator(robot_actuate),
+    set_setting(connected, yes),
+    say("Connected to the TeachMover on ~w; the arm is at ~w.", [Port, [X,Y,Z]]).
+connected(no) :- !,
+    (   setting_value(connected, yes) -> catch(robot:robot_disconnect, _, true) ; true ),
+    motion_set_actuator(none),
+    set_setting(connected, no),
+    format("Robot disconnected: planning offline.~n").
+connected(X) :- domain_error(yes_or_no, X).
+
+robot_actuate(From, To, Speed, Outcome) :-
+    robot:robot_move(From, To, Speed, Outcome).
+
+help :- console_help.
+
+%!  initialize is det.
+%
+%   The built-in cell of Appendix A, announced as at start-up.
+initialize :-
+    world_initial(W), set_world(W),
+    retractall(motionCommand(_,_,_)),
+    announce.
+
+%!  initialize(+File) is semidet.
+%
+%   Loads a world file (worldfile.pl); a bad file is refused with its
+%   file and line, and the current world stays.
+initialize(File) :-
+    (   worldfile_load(File, W)
+    ->  set_world(W),
+        retractall(motionCommand(_,_,_)),
+        format("World loaded from ~w.~n~n", [File]),
+        world
+    ;   format("Task failed: the world file ~w was refused; the world is unchanged.~n", [File]),
+        fail
+    ).
+
+announce :-
+    console_banner,
+    world, nl,
+    format("Type help. for help.~n").
+
+exitsys :-
+    format("Exiting to the operating system.~n"),
+    halt.
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Start-up
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+:- motion_add_listener(console, console:console_listener).
+:- motion_add_listener(miclog, miclog:miclog_listener).
+
+planner_start :-
+    (   current_prolog_flag(rvg_embedded, true)
+    ->  world_initial(W), set_world(W)
+    ;   initialize
+    ).
+
+:- initialization(planner_start).

@@ -1,0 +1,82 @@
+/*  render.pl -- numbers, points and goals as the thesis prints them.
+
+    Pure text rendering shared by the console report and the MOVES.MIC log.
+    The appendices print integral values without a fraction ([8,0,0], even
+    when the user typed 8.0) and others in their shortest form
+    ([3.75,4.25,0]); MOVES.MIC prints two decimals; its header echoes the
+    task the way Appendix C does ("ASSEMBLE( Part1, Part2, [8.0, 0.0, 0.0] )").
+*/
+
+:- module(render,
+          [ num_text/2,                   % +Number, -Atom
+            list_text/2,                  % +Numbers, -Atom   "[8,0,0]"
+            display_arg/2,                % +Term, -Display
+            fixed2/2,                     % +Number, -Atom   "8.00"
+            goal_header_text/2            % +Goal, -Atom
+          ]).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+
+%!  num_text(+N, -Text) is det.
+%
+%   Rounds away floating-point noise (1e-6), then prints an integral value
+%   as an integer and any other in Prolog's shortest float syntax.
+num_text(N, Text) :-
+    R is round(N * 1000000) / 1000000,
+    (   R =:= truncate(R)
+    ->  I is truncate(R), atom_number(Text, I)
+    ;   F is float(R), format(atom(Text), "~w", [F])
+    ).
+
+%!  list_text(+Numbers, -Text) is det.
+list_text(Ns, Text) :-
+    maplist(num_text, Ns, Ts),
+    atomic_list_concat(Ts, ',', Inner),
+    atomic_list_concat(['[', Inner, ']'], Text).
+
+%!  display_arg(+Term, -Display) is det.
+%
+%   What a message argument looks like on the console: numbers and lists
+%   of numbers in the thesis's form, anything else as is.
+display_arg(T, D) :-
+    (   number(T) -> num_text(T, D)
+    ;   is_list(T), T \== [], maplist(number, T) -> list_text(T, D)
+    ;   D = T
+    ).
+
+%!  fixed2(+N, -Text) is det.  Two decimals, never "-0.00".
+fixed2(N, Text) :-
+    (   abs(N) < 0.005 -> M = 0.0 ; M = N ),
+    format(atom(Text), "~2f", [M]).
+
+%!  goal_header_text(+Goal, -Text) is det.
+%
+%   "assemble(part1,part2,[8,0,0])" -> "ASSEMBLE( Part1, Part2, [8.0, 0.0, 0.0] )".
+goal_header_text(Goal, Text) :-
+    (   compound(Goal)
+    ->  compound_name_arguments(Goal, Name, Args),
+        upcase_atom(Name, UName),
+        maplist(header_arg, Args, As),
+        atomic_list_concat(As, ', ', Inner),
+        format(atom(Text), "~w( ~w )", [UName, Inner])
+    ;   upcase_atom(Goal, Text)
+    ).
+
+header_arg(A, T) :-
+    (   is_list(A)
+    ->  maplist(header_arg, A, Ts),
+        atomic_list_concat(Ts, ', ', Inner),
+        atomic_list_concat(['[', Inner, ']'], T)
+    ;   number(A)
+    ->  num_text(A, T0),
+        (   sub_atom(T0, _, _, _, '.') -> T = T0 ; atom_concat(T0, '.0', T) )
+    ;   atom(A)
+    ->  capitalise(A, T)
+    ;   format(atom(T), "~w", [A])
+    ).
+
+capitalise(A, T) :-
+    (   sub_atom(A, 0, 1, _, C), sub_atom(A, 1, _, 0, Rest)
+    ->  upcase_atom(C, UC), atom_concat(UC, Rest, T)
+    ;   T = A
+    ).

@@ -1,0 +1,304 @@
+/*  world.pl -- the MIC Planner's world model, as pure relations.
+
+    The world is one term, threaded through every change as W0 -> W, so it
+    can be reasoned about and tested without any I/O:
+
+        w(Objects, Arm, Held)
+          Objects  list of obj(Name, [X,Y,Z], [Pitch,Roll,Grip], [L,W,H], Attrs)
+                   in insertion order (the order `world` lists them);
+                   [X,Y,Z] is the centre of the object's bottom face (§3.2.1)
+          Arm      arm([X,Y,Z], [Pitch,Roll,Grip]) or arm(unknown) after a
+                   serial fault that left the position unknown
+          Held     the name of the object in the gripper, or `nothing`
+
+    Geometry follows the thesis: an object occupies the box of its features
+    centred on (X,Y), from Z up to Z+H; a roll of 90 (mod 180) swaps L and W.
+    The gripper's tool point is at the held object's bottom centre, so a held
+    object moves with the arm.  Everything here is side-effect free; the
+    planner (planner.pl) keeps the current world and performs the motions.
+*/
+
+:- module(world,
+          [ world_initial/1,              % -W
+            world_objects/2,              % +W, -Names
+            world_object/5,               % +W, ?Name, ?Loc, ?Ori, ?Feat
+            world_object_attrs/3,         % +W, ?Name, ?Attrs
+            world_arm/3,                  % +W, -Loc, -Ori
+            world_held/2,                 % +W, -Held
+            world_set_arm/4,              % +W0, +Loc, +Ori, -W
+            world_set_arm_unknown/2,      % +W0, -W
+            world_arm_known/1,            % +W
+            world_set_held/3,             % +W0, +Held, -W
+            world_add_object/3,           % +W0, +Obj, -W
+            world_remove_object/3,        % +W0, +Name, -W
+            world_update_object/4,        % +W0, +Name, :Update, -W
+            world_object_box/3,           % +W, +Name, -Box
+            object_box/2,                 % +Obj, -Box
+            box_at/4,                     % +Feat, +Ori, +Loc, -Box
+            boxes_overlap/2,              % +Box1, +Box2
+            footprints_overlap/2,         % +Box1, +Box2
+            world_point_occupant/4,       % +W, +Point, +Exclude, -Name
+            world_rests_on/3,             % +W, ?Top, ?Bottom
+            world_on_top_of/3,            % +W, +Name, -TopNames
+            world_landing/4,              % +W, +Point, +Exclude, -Landing
+            world_support_level/4,        % +W, +Point, +Exclude, -Z
+            world_box_offenders/4,        % +W, +Box, +Exclude, -Names
+            world_box_free/3,             % +W, +Box, +Exclude
+            world_max_top/3,              % +W, +Exclude, -Top
+            world_melt/4,                 % +W0, +Part, +Into, -W
+            nearby_spot/4,                % +W, +Cleared, +Moved, -Spot
+            same_number/2,                % +A, +B
+            same_point/2                  % +P1, +P2
+          ]).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+:- meta_predicate world_update_object(+, +, 2, -).
+
+eps(1.0e-6).
+
+%!  world_initial(-W) is det.
+%
+%   The three-part cell of Appendix A, the arm at the home pose.
+world_initial(w([ obj(part1, [5,5,0],  [-90,0,1],   [1,1,1],       [colour-red,   shape-cube,  size-small]),
+                  obj(part2, [5,-5,0], [-90,0,1.5], [1.5,1.5,1.5], [colour-green, shape-cube,  size-medium]),
+                  obj(part3, [8,0,0],  [-90,0,2],   [4,2,1],       [colour-blue,  shape-block, size-large])
+                ],
+                arm([5,0,0], [-90,0,0]),
+                nothing)).
+
+%!  world_objects(+W, -Names) is det.
+world_objects(w(Os, _, _), Names) :-
+    maplist(obj_name, Os, Names).
+
+obj_name(obj(N, _, _, _, _), N).
+
+%!  world_object(+W, ?Name, ?Loc, ?Ori, ?Feat) is nondet.
+world_object(w(Os, _, _), N, L, O, F) :-
+    member(obj(N, L, O, F, _), Os).
+
+%!  world_object_attrs(+W, ?Name, ?Attrs) is nondet.
+world_object_attrs(w(Os, _, _), N, A) :-
+    member(obj(N, _, _, _, A), Os).
+
+%!  world_arm(+W, -Loc, -Ori) is semidet.  Fails when the position is unknown.
+world_arm(w(_, arm(L, O), _), L, O).
+
+world_arm_known(w(_, arm(_, _), _)).
+
+world_held(w(_, _, H), H).
+
+%!  world_set_arm(+W0, +Loc, +Ori, -W) is det.
+%
+%   Moves the arm; a held object keeps its bottom centre at the tool point.
+world_set_arm(w(Os0, _, H), L, O, w(Os, arm(L, O), H)) :-
+    (   H == nothing
+    ->  Os = Os0
+    ;   maplist(follow_arm(H, L), Os0, Os)
+    ).
+
+follow_arm(H, L, obj(H, _, O, F, A), obj(H, L, O, F, A)) :- !.
+follow_arm(_, _, Obj, Obj).
+
+world_set_arm_unknown(w(Os, _, H), w(Os, arm(unknown), H)).
+
+world_set_held(w(Os, A, _), H, w(Os, A, H)).
+
+world_add_object(w(Os0, A, H), Obj, w(Os, A, H)) :-
+    append(Os0, [Obj], Os).
+
+world_remove_object(w(Os0, A, H), N, w(Os, A, H)) :-
+    exclude(has_name(N), Os0, Os).
+
+has_name(N, obj(N, _, _, _, _)).
+
+%!  world_update_object(+W0, +Name, :Update, -W) is det.
+%
+%   Replaces object Name by call(Update, Obj0, Obj), keeping its place in
+%   the listing order.
+world_update_object(w(Os0, A, H), N, G, w(Os, A, H)) :-
+    maplist(update_named(N, G), Os0, Os).
+
+update_named(N, G, Obj0, Obj) :-
+    (   Obj0 = obj(N, _, _, _, _)
+    ->  call(G, Obj0, Obj)
+    ;   Obj = Obj0
+    ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Geometry.  A box is box(X0,X1,Y0,Y1,Z0,Z1).
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+object_box(obj(_, Loc, Ori, Feat, _), Box) :-
+    box_at(Feat, Ori, Loc, Box).
+
+world_object_box(W, N, Box) :-
+    world_object(W, N, Loc, Ori, Feat),
+    box_at(Feat, Ori, Loc, Box).
+
+%!  box_at(+Feat, +Ori, +Loc, -Box) is det.
+box_at([L,Wd,H], [_,Roll,_], [X,Y,Z], box(X0,X1,Y0,Y1,Z,Z1)) :-
+    (   quarter_turn(Roll) -> DX = Wd, DY = L ; DX = L, DY = Wd ),
+    X0 is X - DX/2, X1 is X + DX/2,
+    Y0 is Y - DY/2, Y1 is Y + DY/2,
+    Z1 is Z + H.
+
+quarter_turn(Roll) :-
+    R is abs(Roll) - 180*floor(abs(Roll)/180),
+    abs(R - 90) < 1.0e-6.
+
+%!  boxes_overlap(+B1, +B2) is semidet.  Positive volume in common.
+boxes_overlap(box(A0,A1,B0,B1,C0,C1), box(D0,D1,E0,E1,F0,F1)) :-
+    eps(E),
+    min(A1,D1) - max(A0,D0) > E,
+    min(B1,E1) - max(B0,E0) > E,
+    min(C1,F1) - max(C0,F0) > E.
+
+%!  footprints_overlap(+B1, +B2) is semidet.  Positive area in common (XY).
+footprints_overlap(box(A0,A1,B0,B1,_,_), box(D0,D1,E0,E1,_,_)) :-
+    eps(E),
+    min(A1,D1) - max(A0,D0) > E,
+    min(B1,E1) - max(B0,E0) > E.
+
+point_in_footprint([X,Y|_], box(X0,X1,Y0,Y1,_,_)) :-
+    eps(E),
+    X >= X0 - E, X =< X1 + E,
+    Y >= Y0 - E, Y =< Y1 + E.
+
+%!  world_point_occupant(+W, +Point, +Exclude, -Name) is nondet.
+%
+%   Name is an object (other than Exclude) whose box holds Point: its
+%   footprint contains (X,Y) and Z0 =< Z < Z1.  This is the thesis's
+%   collision test at a drop point ("part3 found at [8,0,0]").
+world_point_occupant(W, [X,Y,Z], Ex, N) :-
+    eps(E),
+    world_object(W, N, Loc, Ori, Feat),
+    N \== Ex,
+    box_at(Feat, Ori, Loc, Box),
+    point_in_footprint([X,Y], Box),
+    Box = box(_,_,_,_,Z0,Z1),
+    Z >= Z0 - E, Z < Z1 - E.
+
+%!  world_rests_on(+W, ?Top, ?Bottom) is nondet.
+%
+%   Top's bottom face lies on Bottom's top face, with area in common.
+world_rests_on(W, T, B) :-
+    world_object_box(W, T, BT),
+    world_object_box(W, B, BB),
+    T \== B,
+    BT = box(_,_,_,_,ZT,_),
+    BB = box(_,_,_,_,_,ZB),
+    same_number(ZT, ZB),
+    footprints_overlap(BT, BB).
+
+%!  world_on_top_of(+W, +Name, -Tops) is det.  Objects resting on Name.
+world_on_top_of(W, N, Tops) :-
+    findall(T, world_rests_on(W, T, N), Tops).
+
+%!  world_landing(+W, +Point, +Exclude, -Landing) is det.
+%
+%   Passive placement (§3.2.4): an object dropped at Point climbs over
+%   whatever holds that point, so it is placed on top of the object found
+%   there; a point in mid air falls to the highest top below it, or to the
+%   table.
+world_landing(W, [X,Y,Z0], Ex, [X,Y,Z]) :-
+    climb(W, [X,Y,Z0], Ex, Z1),
+    world_support_level(W, [X,Y,Z1], Ex, Z).
+
+climb(W, [X,Y,Z0], Ex, Z) :-
+    (   world_point_occupant(W, [X,Y,Z0], Ex, N)
+    ->  world_object_box(W, N, box(_,_,_,_,_,Top)),
+        climb(W, [X,Y,Top], Ex, Z)
+    ;   Z = Z0
+    ).
+
+%!  world_support_level(+W, +Point, +Exclude, -Z) is det.
+%
+%   The highest object top at or below Point whose footprint holds (X,Y),
+%   or 0 (the table).
+world_support_level(W, [X,Y,Z0], Ex, Z) :-
+    eps(E),
+    findall(Top,
+            ( world_object(W, N, Loc, Ori, Feat), N \== Ex,
+              box_at(Feat, Ori, Loc, Box),
+              point_in_footprint([X,Y], Box),
+              Box = box(_,_,_,_,_,Top), Top =< Z0 + E ),
+            Tops),
+    max_list([0|Tops], Z).
+
+%!  world_box_offenders(+W, +Box, +Exclude, -Names) is det.
+%
+%   The objects that make Box an unsafe place: those sharing volume with
+%   it, and, beyond the first, those its bottom face would rest on (an
+%   object rests on the table or on exactly one object).
+world_box_offenders(W, Box, Ex, Names) :-
+    Box = box(_,_,_,_,Z,_),
+    findall(N, ( world_object_box(W, N, B), N \== Ex, boxes_overlap(Box, B) ), Overlap),
+    findall(N, ( world_object_box(W, N, B), N \== Ex,
+                 B = box(_,_,_,_,_,Top), same_number(Top, Z),
+                 footprints_overlap(Box, B) ), Supports),
+    (   Supports = [_|Extra] -> true ; Extra = [] ),
+    append(Overlap, Extra, Names0),
+    list_to_set(Names0, Names).
+
+%!  world_box_free(+W, +Box, +Exclude) is semidet.
+world_box_free(W, Box, Ex) :-
+    world_box_offenders(W, Box, Ex, []).
+
+%!  world_max_top(+W, +Exclude, -Top) is det.
+world_max_top(W, Ex, Top) :-
+    findall(T, ( world_object_box(W, N, box(_,_,_,_,_,T)), N \== Ex ), Ts),
+    max_list([0|Ts], Top).
+
+%!  world_melt(+W0, +Part, +Into, -W) is det.
+%
+%   fasten: Part becomes part of Into.  Part leaves the world; Into keeps
+%   its place and grip width, and grows: its height is the sum of both,
+%   its length and width the larger of each (Appendix A: [1,1,1] with
+%   [1.5,1.5,1.5] gives [1.5,1.5,2.5]).
+world_melt(W0, P, Into, W) :-
+    world_object(W0, P, _, _, [L1,W1,H1]),
+    world_remove_object(W0, P, W1_),
+    world_update_object(W1_, Into, grow([L1,W1,H1]), W).
+
+grow([L1,W1,H1], obj(N, Loc, Ori, [L0,W0,H0], A), obj(N, Loc, Ori, [L,Wd,H], A)) :-
+    L is max(L0, L1), Wd is max(W0, W1), H is H0 + H1.
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   The "NearBy" spot of §3.2.4 / Appendix F.
+
+   When the object whose top is being cleared (Cleared) stands in the
+   collide stack, putting the offending object (Moved) on that stack would
+   only put it back on top.  The thesis places it "just outside of the
+   collision range" of Cleared, "near the X axis".  The rule that yields
+   Appendix F's [3.75,4.25,0] for part1 next to part2 at [2,5,0]:
+
+       X = Xc + s * ((Lc + Lm)/2 + 0.5)    s = +1 towards the middle of the
+                                            cell (X = 8), else -1
+       Y = Yc - sign(Yc) * Wc/2             half of Cleared's width towards
+                                            the X axis
+       Z = 0                                on the table
+
+   2 + (1.5 + 1)/2 + 0.5 = 3.75;  5 - 1.5/2 = 4.25.  The thesis's spot
+   overlaps part3 by 0.25 in; safePlacement(yes) moves such spots to a
+   free one (planner.pl).
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  nearby_spot(+W, +Cleared, +Moved, -Spot) is det.
+nearby_spot(W, Cleared, Moved, [X,Y,0]) :-
+    world_object(W, Cleared, [Xc,Yc,_], _, [Lc,Wc,_]),
+    world_object(W, Moved, _, _, [Lm,_,_]),
+    (   Xc =< 8 -> S = 1 ; S = -1 ),
+    X is Xc + S*((Lc + Lm)/2 + 0.5),
+    (   Yc > 0 -> Y is Yc - Wc/2
+    ;   Yc < 0 -> Y is Yc + Wc/2
+    ;   Y = Yc
+    ).
+
+%!  same_number(+A, +B) is semidet.
+same_number(A, B) :-
+    eps(E),
+    abs(A - B) =< E.
+
+same_point(P1, P2) :-
+    maplist(same_number, P1, P2).
