@@ -1,0 +1,77 @@
+# micc/Makefile: the MIC compiler.  Links the TeachMover kinematics from
+# ../calc (libtmkin.a, built there by `make -C ../calc kin-all`).
+#
+#   all     micc, plus micc-san (the same under ASan/UBSan) for the tests
+#   test    golden test (Appendix C -> D, E) and negative corpus, both builds
+#   bench   MIC lines/s on a large generated program; IK solves/s
+#   fuzz    libFuzzer on the whole compiler for FUZZTIME seconds (60)
+#   install micc to $(DESTDIR)$(PREFIX)/bin
+
+CC       ?= cc
+CFLAGS   ?= -O2 -g
+WARN     := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+SAN      := -fsanitize=address,undefined -fno-omit-frame-pointer
+PREFIX   ?= /usr/local
+DESTDIR  ?=
+FUZZTIME ?= 60
+FUZZCC   ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
+
+CALC     := ../calc
+MCFLAGS  := $(CFLAGS) $(WARN) -std=c11 -D_GNU_SOURCE -I$(CALC)
+SRCS     := micc_buf.c micc_diag.c micc_lex.c micc_parse.c micc_code.c micc_list.c micc.c
+HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h
+OBJS     := $(SRCS:.c=.o)
+SANOBJS  := $(SRCS:.c=.san.o)
+
+.PHONY: all test bench fuzz clean install kin
+
+all: micc micc-san
+
+kin:
+	$(MAKE) -C $(CALC) kin-all
+
+$(CALC)/libtmkin.a $(CALC)/libtmkin-san.a: kin
+
+%.o: %.c $(HDRS)
+	$(CC) $(MCFLAGS) -c -o $@ $<
+
+%.san.o: %.c $(HDRS)
+	$(CC) $(MCFLAGS) $(SAN) -c -o $@ $<
+
+micc: $(OBJS) micc_main.o $(CALC)/libtmkin.a
+	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_main.o $(CALC)/libtmkin.a -lm
+
+micc-san: $(SANOBJS) micc_main.san.o $(CALC)/libtmkin-san.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $(SANOBJS) micc_main.san.o $(CALC)/libtmkin-san.a -lm
+
+micc_bench: $(OBJS) micc_bench.o $(CALC)/libtmkin.a
+	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_bench.o $(CALC)/libtmkin.a -lm
+
+micc_fuzz: $(SRCS) micc_fuzz.c $(HDRS) $(CALC)/tm_kin.c
+	$(FUZZCC) -g -O1 -std=c11 -D_GNU_SOURCE -I$(CALC) \
+	  -fsanitize=fuzzer,address,undefined -o $@ $(SRCS) micc_fuzz.c $(CALC)/tm_kin.c -lm
+
+# Both builds run every test; the status is the worse of the two.
+test: micc micc-san
+	@st=0; \
+	sh ../tests/micc/run.sh ./micc || st=1; \
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  sh ../tests/micc/run.sh ./micc-san || st=1; \
+	exit $$st
+
+bench: micc_bench
+	$(MAKE) -C $(CALC) kin-bench
+	./micc_bench
+
+fuzz: micc_fuzz
+	mkdir -p fuzz-corpus
+	cp -n ../tests/golden/appendix_c.mic ../tests/micc/*.mic fuzz-corpus/ 2>/dev/null || true
+	./micc_fuzz -max_total_time=$(FUZZTIME) -max_len=4096 -timeout=5 fuzz-corpus
+
+install: micc
+	install -d $(DESTDIR)$(PREFIX)/bin
+	install -m 755 micc $(DESTDIR)$(PREFIX)/bin/micc
+
+clean:
+	rm -f *.o micc micc-san micc_bench micc_fuzz
+	rm -rf fuzz-corpus crash-* leak-* timeout-* oom-*

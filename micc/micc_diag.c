@@ -1,0 +1,46 @@
+/*
+** micc_diag.c: diagnostics (errors) collected while compiling.
+**
+** A fixed array, no allocation: an out-of-memory condition can never
+** lose an error message.  See micc_diag.h.
+*/
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "micc_diag.h"
+
+void micc_diag_init(micc_diags *ds)
+{
+  ds->n = ds->total = 0;
+}
+
+void micc_diag_add(micc_diags *ds, micc_kind kind, int line, int col,
+                   const char *fmt, ...)
+{
+  va_list ap;
+  ds->total++;
+  if (ds->n >= MICC_DIAG_MAX)
+    return;
+  ds->d[ds->n].kind = kind;
+  ds->d[ds->n].line = line;
+  ds->d[ds->n].col = col;
+  va_start(ap, fmt);
+  vsnprintf(ds->d[ds->n].msg, MICC_MSG_MAX, fmt, ap);
+  va_end(ap);
+  ds->n++;
+}
+
+int micc_diag_full(const micc_diags *ds)
+{
+  return ds->total >= MICC_DIAG_MAX;
+}
+
+const char *micc_kind_name(micc_kind k)
+{
+  switch (k) {
+  case MICC_SYNTAX:  return "syntax";
+  case MICC_RANGE:   return "range";
+  case MICC_PROGRAM: return "program";
+  }
+  return "unknown";
+}

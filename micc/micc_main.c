@@ -1,0 +1,268 @@
+/*
+** micc_main.c: the micc command: options, files, exit status.
+**
+**   micc [-l LISTING] [-o OPCODES] FILE.mic
+**
+** Everything that touches the file system lives here; compiling is
+** micc_compile()'s job.  Outputs are written whole or not at all: each
+** goes to a temporary file beside its target, is flushed and synced,
+** and is renamed over the target only when complete.  The options are a
+** table for getopt_long so that later commands (micc --download PORT,
+** the CALC issue) add one row and one case.
+*/
+#include <errno.h>
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "micc.h"
+
+#define MAX_SOURCE (64L * 1024 * 1024)   /* refuse larger inputs */
+
+typedef struct micc_opts {
+  const char *input;      /* FILE.mic */
+  const char *listing;    /* -l: listing path, "-" = stdout, NULL = default */
+  const char *opcodes;    /* -o: opcode path, "-" = stdout, NULL = default */
+  int verbose;            /* -v: a summary line on success */
+} micc_opts;
+
+static const char *progname = "micc";
+
+static void usage(FILE *f)
+{
+  fprintf(f,
+    "usage: %s [-v] [-l LISTING] [-o OPCODES] FILE.mic\n"
+    "Compile a MIC program for the Microbot TeachMover.\n"
+    "  -l, --listing=FILE  write the listing to FILE (default FILE.lst; - = stdout)\n"
+    "  -o, --opcodes=FILE  write the opcodes to FILE (default FILE.opc; - = stdout)\n"
+    "  -v, --verbose       say what was written when the program compiles\n"
+    "  -h, --help          show this help\n"
+    "  -V, --version       show the version\n"
+    "Exit status: 0 compiled, 1 errors in the program (listing written,\n"
+    "no opcode file), 2 bad usage or a file that cannot be read or written.\n",
+    progname);
+}
+
+/* Parse argv into *o; returns -1 to go on, else the exit status. */
+static int parse_options(int argc, char **argv, micc_opts *o)
+{
+  static const struct option longopts[] = {
+    { "listing", required_argument, NULL, 'l' },
+    { "opcodes", required_argument, NULL, 'o' },
+    { "verbose", no_argument,       NULL, 'v' },
+    { "help",    no_argument,       NULL, 'h' },
+    { "version", no_argument,       NULL, 'V' },
+    { NULL, 0, NULL, 0 }
+  };
+  int c;
+  memset(o, 0, sizeof *o);
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":l:o:vhV", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'l': o->listing = optarg; break;
+    case 'o': o->opcodes = optarg; break;
+    case 'v': o->verbose = 1; break;
+    case 'h': usage(stdout); return MICC_EXIT_OK;
+    case 'V': printf("micc %s\n", MICC_VERSION); return MICC_EXIT_OK;
+    case ':':
+      fprintf(stderr, "%s: option '%s' needs an argument\n", progname, argv[optind - 1]);
+      usage(stderr);
+      return MICC_EXIT_USAGE;
+    default:
+      if (optopt)
+        fprintf(stderr, "%s: unknown option '-%c'\n", progname, optopt);
+      else
+        fprintf(stderr, "%s: unknown option '%s'\n", progname, argv[optind - 1]);
+      usage(stderr);
+      return MICC_EXIT_USAGE;
+    }
+  }
+  if (optind != argc - 1) {
+    fprintf(stderr, "%s: %s\n", progname,
+            optind >= argc ? "no input file" : "more than one input file");
+    usage(stderr);
+    return MICC_EXIT_USAGE;
+  }
+  o->input = argv[optind];
+  if (o->input[0] == '\0') {
+    fprintf(stderr, "%s: empty file name\n", progname);
+    return MICC_EXIT_USAGE;
+  }
+  return -1;
+}
+
+/* FILE.mic -> FILE.lst: the extension replaced (same case), or added. */
+static char *default_name(const char *in, const char *ext_lower, const char *ext_upper)
+{
+  size_t n = strlen(in), base = n;
+  const char *ext = ext_lower;
+  char *out;
+  if (n >= 4 && strcasecmp(in + n - 4, ".mic") == 0 && strchr(in + n - 4, '/') == NULL) {
+    base = n - 4;
+    if (strcmp(in + n - 3, "MIC") == 0)
+      ext = ext_upper;
+  }
+  out = malloc(base + strlen(ext) + 1);
+  if (out == NULL)
+    return NULL;
+  memcpy(out, in, base);
+  strcpy(out + base, ext);
+  return out;
+}
+
+/* Read a whole file; NULL (and a message) on failure. */
+static char *read_file(const char *path, size_t *len)
+{
+  FILE *f = fopen(path, "rb");
+  char *buf = NULL;
+  size_t n = 0, cap = 0;
+  if (f == NULL) {
+    fprintf(stderr, "%s: cannot open %s: %s\n", progname, path, strerror(errno));
+    return NULL;
+  }
+  for (;;) {
+    size_t got;
+    if (n == cap) {
+      char *p;
+      cap = cap ? cap * 2 : 65536;
+      if ((long)cap > MAX_SOURCE + 1) {
+        fprintf(stderr, "%s: %s: file too large (over %ld bytes)\n", progname, path,
+                MAX_SOURCE);
+        goto fail;
+      }
+      if ((p = realloc(buf, cap)) == NULL) {
+        fprintf(stderr, "%s: %s: out of memory\n", progname, path);
+        goto fail;
+      }
+      buf = p;
+    }
+    got = fread(buf + n, 1, cap - n, f);
+    n += got;
+    if (got == 0) {
+      if (ferror(f)) {
+        fprintf(stderr, "%s: cannot read %s: %s\n", progname, path, strerror(errno));
+        goto fail;
+      }
+      break;
+    }
+  }
+  fclose(f);
+  *len = n;
+  return buf;
+fail:
+  fclose(f);
+  free(buf);
+  return NULL;
+}
+
+/* Write data to path atomically (temp + rename), or to stdout for "-".
+** Returns 0, or -1 after a message; the target is then untouched. */
+static int write_file(const char *path, const char *data, size_t len)
+{
+  char *tmp;
+  int fd;
+  FILE *f;
+  mode_t um;
+  if (strcmp(path, "-") == 0) {
+    if (fwrite(data, 1, len, stdout) != len || fflush(stdout) != 0) {
+      fprintf(stderr, "%s: cannot write to standard output: %s\n", progname,
+              strerror(errno));
+      return -1;
+    }
+    return 0;
+  }
+  if ((tmp = malloc(strlen(path) + 8)) == NULL) {
+    fprintf(stderr, "%s: out of memory\n", progname);
+    return -1;
+  }
+  sprintf(tmp, "%s.XXXXXX", path);
+  if ((fd = mkstemp(tmp)) < 0) {
+    fprintf(stderr, "%s: cannot create %s: %s\n", progname, path, strerror(errno));
+    free(tmp);
+    return -1;
+  }
+  um = umask(0);
+  umask(um);
+  (void)fchmod(fd, 0666 & ~um);
+  if ((f = fdopen(fd, "wb")) == NULL) {
+    close(fd);
+    goto fail;
+  }
+  if (fwrite(data, 1, len, f) != len || fflush(f) != 0 || fsync(fileno(f)) != 0) {
+    fclose(f);
+    goto fail;
+  }
+  if (fclose(f) != 0)
+    goto fail;
+  if (rename(tmp, path) != 0)
+    goto fail;
+  free(tmp);
+  return 0;
+fail:
+  fprintf(stderr, "%s: cannot write %s: %s\n", progname, path, strerror(errno));
+  unlink(tmp);
+  free(tmp);
+  return -1;
+}
+
+static void print_diags(const char *file, const micc_diags *ds)
+{
+  int i;
+  for (i = 0; i < ds->n; i++) {
+    const micc_diag1 *d = &ds->d[i];
+    if (d->line > 0)
+      fprintf(stderr, "%s:%d:%d: %s error: %s\n", file, d->line, d->col,
+              micc_kind_name(d->kind), d->msg);
+    else
+      fprintf(stderr, "%s: %s error: %s\n", file, micc_kind_name(d->kind), d->msg);
+  }
+  if (ds->total > ds->n)
+    fprintf(stderr, "%s: %d more errors not shown\n", file, ds->total - ds->n);
+}
+
+int main(int argc, char **argv)
+{
+  micc_opts o;
+  micc_result r;
+  char *src, *lst = NULL, *opc = NULL;
+  size_t len;
+  int st;
+  if (argc > 0 && argv[0] && argv[0][0]) {
+    const char *slash = strrchr(argv[0], '/');
+    progname = slash ? slash + 1 : argv[0];
+  }
+  if ((st = parse_options(argc, argv, &o)) >= 0)
+    return st;
+  if ((src = read_file(o.input, &len)) == NULL)
+    return MICC_EXIT_USAGE;
+  lst = o.listing ? NULL : default_name(o.input, ".lst", ".LST");
+  opc = o.opcodes ? NULL : default_name(o.input, ".opc", ".OPC");
+  if ((!o.listing && !lst) || (!o.opcodes && !opc)) {
+    fprintf(stderr, "%s: out of memory\n", progname);
+    free(src);
+    return MICC_EXIT_USAGE;
+  }
+  st = micc_compile(src, len, &r);
+  print_diags(o.input, &r.diags);
+  if (write_file(o.listing ? o.listing : lst, r.listing.p ? r.listing.p : "",
+                 r.listing.n) != 0)
+    st = MICC_EXIT_USAGE;
+  else if (r.status == MICC_EXIT_OK &&
+           write_file(o.opcodes ? o.opcodes : opc, r.opcodes.p, r.opcodes.n) != 0)
+    st = MICC_EXIT_USAGE;
+  if (st == MICC_EXIT_ERRORS)
+    fprintf(stderr, "%s: %s: %d error%s; listing written, no opcode file\n", progname,
+            o.input, r.diags.total, r.diags.total == 1 ? "" : "s");
+  else if (st == MICC_EXIT_OK && o.verbose)
+    fprintf(stderr, "%s: %s: %zu steps; wrote %s and %s\n", progname, o.input,
+            r.nsteps, o.listing ? o.listing : lst, o.opcodes ? o.opcodes : opc);
+  micc_result_free(&r);
+  free(src);
+  free(lst);
+  free(opc);
+  return st;
+}
