@@ -1,0 +1,32 @@
+/*  run.pl -- the planner's test driver: loads every suite, runs them all.
+
+    swipl --on-error=status -q -g main -t halt tests/prolog/run.pl
+
+    plunit reports on stderr; this driver adds the closing line CI reads,
+    "N passed, N failed", and exits non-zero on any failure, on a load
+    error (--on-error=status) or when fewer tests ran than were loaded.
+*/
+:- use_module(library(plunit)).
+:- create_prolog_flag(rvg_embedded, true, []).
+
+:- dynamic summary/2.
+:- multifile user:message_hook/3.
+user:message_hook(plunit(S), silent, _) :-
+    is_dict(S), get_dict(passed, S, P), get_dict(failed, S, F0),
+    get_dict(failed_assertions, S, FA), F is F0 + FA,
+    retractall(summary(_, _)), assertz(summary(P, F)),
+    fail.
+
+:- prolog_load_context(directory, D),
+   atom_concat(D, '/../../prolog/planner.pl', P),
+   use_module(P).
+
+:- prolog_load_context(directory, D),
+   forall(member(T, [test_render, test_world, test_golden]),
+          ( atomic_list_concat([D, '/', T, '.pl'], F), consult(F) )).
+
+main :-
+    ( run_tests -> Ok = true ; Ok = false ),
+    (   summary(P, F) -> true ; P = 0, F = 1 ),
+    format("~d passed, ~d failed~n", [P, F]),
+    (   Ok == true, F =:= 0, P > 0 -> halt(0) ; halt(1) ).

@@ -1,0 +1,71 @@
+:- use_module('../../prolog/world').
+:- begin_tests(world).
+
+f_world(W) :-
+    W = w([ obj(part1, [3,3,0], [-90,0,1],   [1,1,1],       []),
+            obj(part2, [3,3,2], [-90,0,1.5], [1.5,1.5,1.5], []),
+            obj(part3, [3,3,1], [-90,0,2],   [4,2,1],       []) ],
+          arm([3,3,5], [-90,0,3]), nothing).
+
+test(point_occupant_is_the_thesis_collision) :-
+    world_initial(W),
+    findall(O, world_point_occupant(W, [8,0,0], nothing, O), Os), Os == [part3].
+test(point_occupant_excludes_held) :-
+    world_initial(W),
+    \+ world_point_occupant(W, [8,0,0], part3, _).
+test(passive_landing_climbs_the_pile, [nondet]) :-
+    f_world(W),
+    world_landing(W, [3,3,0], nothing, L), L = [3,3,Z], Z =:= 3.5.
+test(passive_landing_excludes_the_moved_object) :-
+    f_world(W),
+    world_landing(W, [3,3,1], part2, L), L = [3,3,Z], Z =:= 2.
+test(mid_air_point_falls_to_the_table) :-
+    world_initial(W),
+    world_landing(W, [2,5,3], nothing, L), L = [2,5,Z], Z =:= 0.
+test(rests_on, [nondet]) :-
+    f_world(W),
+    world_rests_on(W, part2, part3), world_rests_on(W, part3, part1),
+    \+ world_rests_on(W, part1, _).
+test(on_top_of) :-
+    f_world(W), world_on_top_of(W, part3, Tops), Tops == [part2].
+test(nearby_reproduces_appendix_f, [nondet]) :-
+    W = w([ obj(part1, [2,5,1.5], [-90,0,1],   [1,1,1],       []),
+            obj(part2, [2,5,0],   [-90,0,1.5], [1.5,1.5,1.5], []) ],
+          arm([2,5,5], [-90,0,3]), nothing),
+    nearby_spot(W, part2, part1, S), S == [3.75, 4.25, 0].
+test(nearby_mirrors_below_the_x_axis, [nondet]) :-
+    W = w([ obj(a, [2,-5,0], [-90,0,1], [2,2,1], []),
+            obj(b, [2,-5,1], [-90,0,1], [1,1,1], []) ],
+          arm([2,5,5], [-90,0,3]), nothing),
+    nearby_spot(W, a, b, [X,Y,0]), X =:= 4.0, Y =:= -4.0.
+test(melt_grows_as_appendix_a) :-
+    W0 = w([ obj(part1, [8,0,0], [-90,0,1], [1,1,1], []),
+             obj(part2, [8,0,1], [-90,0,1.5], [1.5,1.5,1.5], []) ],
+           arm([8,0,1], [-90,90,1.5]), part2),
+    world_melt(W0, part2, part1, W),
+    world_objects(W, [part1]),
+    world_object(W, part1, [8,0,0], [-90,0,1], F), F == [1.5,1.5,2.5].
+test(held_object_follows_the_arm, [nondet]) :-
+    world_initial(W0), world_set_held(W0, part1, W1),
+    world_set_arm(W1, [6,6,5], [-90,0,1], W),
+    world_object(W, part1, [6,6,5], _, _).
+test(overlap_is_positive_volume_only) :-
+    box_at([1,1,1], [-90,0,1], [0,0,0], A),
+    box_at([1,1,1], [-90,0,1], [1,0,0], B),
+    box_at([1,1,1], [-90,0,1], [0.9,0,0], C),
+    \+ boxes_overlap(A, B), boxes_overlap(A, C).
+test(quarter_roll_swaps_length_and_width) :-
+    box_at([4,2,1], [-90,90,2], [0,0,0], box(X0,X1,Y0,Y1,_,_)),
+    X1 - X0 =:= 2, Y1 - Y0 =:= 4.
+test(offenders_count_a_second_support) :-
+    W = w([ obj(a, [0,0,0], [-90,0,1], [1,1,1], []),
+            obj(b, [1.2,0,0], [-90,0,1], [1,1,1], []) ],
+          arm([5,0,5], [-90,0,3]), nothing),
+    box_at([2,1,1], [-90,0,1], [0.6,0,1], Box),
+    world_box_offenders(W, Box, c, Os), Os == [b].
+test(the_thesis_nearby_spot_overlaps_part3) :-
+    box_at([1,1,1], [-90,0,1], [3.75,4.25,0], A),
+    box_at([4,2,1], [-90,0,2], [3,3,0], B),
+    boxes_overlap(A, B).
+
+:- end_tests(world).
