@@ -1,0 +1,465 @@
+/*
+** lex.c -- RVG lexicons: the .lex loader, lookup and morphology.
+**
+** A lexicon maps each spelling to an ordered list of productions: the
+** word's own lexical production and the non-lexical ones allowed to fire
+** before it.  The loader reads the reference format (glennblank/rvg
+** lexasm.py: optional macros_cat with #MACRO lists, then entries
+** "e SPELLING cat ITEM ..."), lower-cases spellings and expands macros in
+** place.  Repeated spellings are lexically ambiguous and kept in file
+** order.  The robot domain adds, all optional and documented in
+** docs/rvg-format.md: semantic_features and a `sem VECTOR` per entry
+** (the semantic ternary vector the thesis puts on lexical entries),
+** `attr KEY VALUE` pairs that Pragma reads, `morph noun|verb` so the
+** lexicon lists stems, and `class number|coord|name` entries for token
+** classes no finite list can spell.  Lookup is a hash probe, then
+** suffix stripping, then classes.
+*/
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "scan.h"
+#include "lex.h"
+
+typedef struct loader {
+  rvg_scan s;                        /* the token stream */
+  rvg_lexicon *x;                    /* the lexicon being built */
+} loader;
+
+static char *dupstr(const char *t)
+{
+  size_t n = strlen(t) + 1;
+  char *p = malloc(n);
+  if (p) memcpy(p, t, n);
+  return p;
+}
+
+static void lower(char *t)
+{
+  for (; *t; t++) *t = (char)tolower((unsigned char)*t);
+}
+
+static unsigned hash_str(const char *t)
+{
+  unsigned h = 2166136261u;
+  for (; *t; t++) h = (h ^ (unsigned char)*t) * 16777619u;
+  return h;
+}
+
+int rvg_lex_rehash(rvg_lexicon *x)
+{
+  int size = 64;
+  while (size < 2 * x->n + 1) size *= 2;
+  int *h = malloc(sizeof(int) * (size_t)size);
+  if (!h) return -1;
+  for (int i = 0; i < size; i++) h[i] = -1;
+  free(x->hash);
+  x->hash = h;
+  x->hsize = size;
+  x->maxwords = 1;
+  for (int i = 0; i < x->n; i++) {
+    rvg_entry *e = &x->e[i];
+    e->next = -1;
+    if (e->cls != RVG_CLASS_NONE) continue;
+    int words = 1;
+    for (const char *c = e->spelling; *c; c++) if (*c == '_' && c != e->spelling && c[1]) words++;
+    if (words > x->maxwords) x->maxwords = words;
+    unsigned k = hash_str(e->spelling) & (unsigned)(size - 1);
+    while (h[k] >= 0 && strcmp(x->e[h[k]].spelling, e->spelling) != 0)
+      k = (k + 1) & (unsigned)(size - 1);
+    if (h[k] < 0) h[k] = i;
+    else {                            /* append to the same-spelling chain */
+      int j = h[k];
+      while (x->e[j].next >= 0) j = x->e[j].next;
+      x->e[j].next = i;
+    }
+  }
+  return 0;
+}
+
+static int find_first(const rvg_lexicon *x, const char *word)
+{
+  if (!x->hash) return -1;
+  unsigned k = hash_str(word) & (unsigned)(x->hsize - 1);
+  while (x->hash[k] >= 0) {
+    if (strcmp(x->e[x->hash[k]].spelling, word) == 0) return x->hash[k];
+    k = (k + 1) & (unsigned)(x->hsize - 1);
+  }
+  return -1;
+}
+
+static int find_macro(const rvg_lexicon *x, const char *name)
+{
+  for (int i = 0; i < x->nmacro; i++) if (strcmp(x->macro[i], name) == 0) return i;
+  return -1;
+}
+
+static int push_int(int **arr, int *n, int v)
+{
+  int *na = realloc(*arr, sizeof(int) * (size_t)(*n + 1));
+  if (!na) return 0;
+  *arr = na;
+  na[(*n)++] = v;
+  return 1;
+}
+
+/* Is the current token a keyword of an entry (and no production)? */
+static int entry_keyword(loader *L, const char *kw)
+{
+  return rvg_scan_is(&L->s, kw) && L->s.kind == RVG_TOK_NAME &&
+         rvg_syn_find(L->x->g, kw) < 0;
+}
+
+/* A semantic VECTOR over semantic_features: +F -F ?F +A..B. */
+static int parse_sem(loader *L, rvg_word *v)
+{
+  rvg_scan *s = &L->s;
+  rvg_lexicon *x = L->x;
+  while (s->kind == RVG_TOK_PUNCT && (s->text[0] == '+' || s->text[0] == '-' || s->text[0] == '?')) {
+    char sign = s->text[0];
+    int a = -1, b;
+    rvg_scan_next(s);
+    for (int i = 0; s->kind == RVG_TOK_NAME && i < x->nsem; i++)
+      if (strcmp(x->sem[i], s->text) == 0) a = i;
+    if (a < 0) return rvg_scan_error(s, "Expected semantic feature but found %s", rvg_scan_what(s));
+    b = a;
+    rvg_scan_next(s);
+    if (rvg_scan_is(s, ".")) {
+      rvg_scan_next(s);
+      if (!rvg_scan_is(s, ".")) return rvg_scan_error(s, "Expected '..' but found %s", rvg_scan_what(s));
+      rvg_scan_next(s);
+      b = -1;
+      for (int i = 0; s->kind == RVG_TOK_NAME && i < x->nsem; i++)
+        if (strcmp(x->sem[i], s->text) == 0) b = i;
+      if (b < a) return rvg_scan_error(s, "Expected semantic feature after %s but found %s", x->sem[a], rvg_scan_what(s));
+      rvg_scan_next(s);
+    }
+    for (int i = a; i <= b; i++) rvg_vec_set(v, x->snw, i, sign);
+  }
+  return 1;
+}
+
+/* Production items (names and #macros) up to the first other token. */
+static int parse_items(loader *L, int **list, int *n, int in_macro)
+{
+  rvg_scan *s = &L->s;
+  rvg_lexicon *x = L->x;
+  for (;;) {
+    if (s->kind == RVG_TOK_PUNCT && s->text[0] == '#') {
+      if (in_macro) return 1;          /* next macro */
+      rvg_scan_next(s);
+      int m = s->kind == RVG_TOK_NAME ? find_macro(x, s->text) : -1;
+      if (m < 0) return rvg_scan_error(s, "Expected macro name but found %s", rvg_scan_what(s));
+      for (int k = 0; k < x->mlen[m]; k++)
+        if (!push_int(list, n, x->mbody[m][k])) return rvg_scan_error(s, "out of memory");
+      rvg_scan_next(s);
+      continue;
+    }
+    if (s->kind != RVG_TOK_NAME) return 1;
+    if (in_macro && rvg_scan_is(s, "entries")) return 1;
+    if (!in_macro && (rvg_scan_is(s, "e") || rvg_scan_is(s, "class") ||
+                      entry_keyword(L, "sem") || entry_keyword(L, "attr") ||
+                      entry_keyword(L, "morph")))
+      return 1;
+    int p = rvg_syn_find(x->g, s->text);
+    if (p < 0) return rvg_scan_error(s, "Expected production name but found %s", rvg_scan_what(s));
+    if (!push_int(list, n, p)) return rvg_scan_error(s, "out of memory");
+    rvg_scan_next(s);
+  }
+}
+
+static int parse_entry(loader *L)
+{
+  rvg_scan *s = &L->s;
+  rvg_lexicon *x = L->x;
+  int is_class = rvg_scan_is(s, "class");
+  rvg_entry *ne = realloc(x->e, sizeof *ne * (size_t)(x->n + 1));
+  if (!ne) return rvg_scan_error(s, "out of memory");
+  x->e = ne;
+  rvg_entry *e = &x->e[x->n];
+  memset(e, 0, sizeof *e);
+  e->line = s->tline;
+  e->next = -1;
+  rvg_scan_next(s);
+  if (is_class) {
+    x->extended = 1;
+    if (rvg_scan_is(s, "number")) e->cls = RVG_CLASS_NUMBER;
+    else if (rvg_scan_is(s, "coord")) e->cls = RVG_CLASS_COORD;
+    else if (rvg_scan_is(s, "name")) e->cls = RVG_CLASS_NAME;
+    else return rvg_scan_error(s, "Expected number, coord or name but found %s", rvg_scan_what(s));
+  } else if (s->kind == RVG_TOK_PUNCT) {
+    if (s->text[0] == '%' || (unsigned char)s->text[0] < 33 || (unsigned char)s->text[0] > 126)
+      return rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
+    if (!strchr(".?#+-", s->text[0])) x->extended = 1;
+  } else if (s->kind != RVG_TOK_NAME)
+    return rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
+  if (!(e->spelling = dupstr(s->text))) return rvg_scan_error(s, "out of memory");
+  x->n++;                              /* owned by x from here on */
+  lower(e->spelling);
+  rvg_scan_next(s);
+  if (!rvg_scan_is(s, "cat")) return rvg_scan_error(s, "Expected cat but found %s", rvg_scan_what(s));
+  rvg_scan_next(s);
+  if (!parse_items(L, &e->prod, &e->nprod, 0)) return 0;
+  for (;;) {
+    if (entry_keyword(L, "sem")) {
+      x->extended = 1;
+      if (!x->nsem) return rvg_scan_error(s, "sem needs a semantic_features section");
+      if (!e->sem && !(e->sem = calloc(2 * (size_t)x->snw, sizeof(rvg_word))))
+        return rvg_scan_error(s, "out of memory");
+      rvg_scan_next(s);
+      if (!parse_sem(L, e->sem)) return 0;
+    } else if (entry_keyword(L, "attr")) {
+      x->extended = 1;
+      char key[128];
+      rvg_scan_next(s);
+      if (s->kind != RVG_TOK_NAME) return rvg_scan_error(s, "Expected attribute name but found %s", rvg_scan_what(s));
+      snprintf(key, sizeof key, "%s", s->text);
+      rvg_scan_next(s);
+      if (s->kind != RVG_TOK_NAME && s->kind != RVG_TOK_NUMBER)
+        return rvg_scan_error(s, "Expected attribute value but found %s", rvg_scan_what(s));
+      rvg_attr *na = realloc(e->attr, sizeof *na * (size_t)(e->nattr + 1));
+      if (!na) return rvg_scan_error(s, "out of memory");
+      e->attr = na;
+      na[e->nattr].key = dupstr(key);
+      na[e->nattr].val = dupstr(s->text);
+      e->nattr++;
+      if (!na[e->nattr - 1].key || !na[e->nattr - 1].val) return rvg_scan_error(s, "out of memory");
+      rvg_scan_next(s);
+    } else if (entry_keyword(L, "morph")) {
+      x->extended = 1;
+      rvg_scan_next(s);
+      if (rvg_scan_is(s, "noun")) e->morph |= RVG_MORPH_NOUN;
+      else if (rvg_scan_is(s, "verb")) e->morph |= RVG_MORPH_VERB;
+      else return rvg_scan_error(s, "Expected noun or verb but found %s", rvg_scan_what(s));
+      rvg_scan_next(s);
+    } else break;
+  }
+  if (!rvg_scan_is(s, "e") && !rvg_scan_is(s, "class") && s->kind != RVG_TOK_EOF)
+    return rvg_scan_error(s, "Expected production name but found %s", rvg_scan_what(s));
+  return 1;
+}
+
+rvg_lexicon *rvg_lex_parse(const rvg_grammar *g, const char *file,
+                           const char *src, size_t len, char *err,
+                           size_t errsize)
+{
+  loader L;
+  rvg_scan *s = &L.s;
+  rvg_scan_init(s, file, src, len, err, errsize);
+  rvg_lexicon *x = L.x = calloc(1, sizeof *x);
+  if (!x) { snprintf(err, errsize, "%s: out of memory", file); return NULL; }
+  x->g = g;
+  x->snw = 1;
+  rvg_scan_next(s);
+  for (;;) {
+    if (rvg_scan_is(s, "semantic_features")) {
+      x->extended = 1;
+      if (x->nsem) { rvg_scan_error(s, "semantic_features given twice"); goto fail; }
+      while (rvg_scan_next(s) == RVG_TOK_NAME && !rvg_scan_is(s, "entries") && !rvg_scan_is(s, "macros_cat")) {
+        char **na = realloc(x->sem, sizeof(char *) * (size_t)(x->nsem + 1));
+        if (!na) { rvg_scan_error(s, "out of memory"); goto fail; }
+        x->sem = na;
+        if (!(na[x->nsem++] = dupstr(s->text))) { rvg_scan_error(s, "out of memory"); goto fail; }
+      }
+      x->snw = rvg_vec_words(x->nsem);
+      continue;
+    }
+    if (rvg_scan_is(s, "macros_cat")) {
+      rvg_scan_next(s);
+      while (s->kind == RVG_TOK_PUNCT && s->text[0] == '#') {
+        rvg_scan_next(s);
+        if (s->kind != RVG_TOK_NAME) { rvg_scan_error(s, "Expected macro name but found %s", rvg_scan_what(s)); goto fail; }
+        int m = find_macro(x, s->text);
+        if (m < 0) {
+          char **nm = realloc(x->macro, sizeof(char *) * (size_t)(x->nmacro + 1));
+          int **nb = nm ? realloc(x->mbody, sizeof(int *) * (size_t)(x->nmacro + 1)) : NULL;
+          int *nl = nb ? realloc(x->mlen, sizeof(int) * (size_t)(x->nmacro + 1)) : NULL;
+          if (nm) x->macro = nm;
+          if (nb) x->mbody = nb;
+          if (nl) x->mlen = nl;
+          if (!nm || !nb || !nl) { rvg_scan_error(s, "out of memory"); goto fail; }
+          m = x->nmacro;
+          x->mbody[m] = NULL;
+          x->mlen[m] = 0;
+          if (!(x->macro[m] = dupstr(s->text))) { rvg_scan_error(s, "out of memory"); goto fail; }
+          x->nmacro++;
+        } else { rvg_scan_error(s, "macro #%s is defined twice", s->text); goto fail; }
+        rvg_scan_next(s);
+        if (!parse_items(&L, &x->mbody[m], &x->mlen[m], 1)) goto fail;
+      }
+      continue;
+    }
+    break;
+  }
+  if (!rvg_scan_is(s, "entries")) { rvg_scan_error(s, "Expected entries but found %s", rvg_scan_what(s)); goto fail; }
+  rvg_scan_next(s);
+  while (rvg_scan_is(s, "e") || rvg_scan_is(s, "class"))
+    if (!parse_entry(&L)) goto fail;
+  if (s->kind != RVG_TOK_EOF) { rvg_scan_error(s, "Expected e but found %s", rvg_scan_what(s)); goto fail; }
+  if (rvg_lex_rehash(x) < 0) { rvg_scan_error(s, "out of memory"); goto fail; }
+  return x;
+fail:
+  if (err && errsize && !err[0]) snprintf(err, errsize, "%s: cannot load lexicon", file);
+  rvg_lex_free(x);
+  return NULL;
+}
+
+rvg_lexicon *rvg_lex_load(const rvg_grammar *g, const char *path, char *err,
+                          size_t errsize)
+{
+  size_t len;
+  char *src = rvg_scan_slurp(path, &len, err, errsize);
+  if (!src) return NULL;
+  rvg_lexicon *x = rvg_lex_parse(g, path, src, len, err, errsize);
+  free(src);
+  return x;
+}
+
+void rvg_lex_free(rvg_lexicon *x)
+{
+  if (!x) return;
+  for (int i = 0; i < x->n; i++) {
+    rvg_entry *e = &x->e[i];
+    free(e->spelling); free(e->prod); free(e->sem);
+    for (int k = 0; k < e->nattr; k++) { free(e->attr[k].key); free(e->attr[k].val); }
+    free(e->attr);
+  }
+  free(x->e);
+  for (int i = 0; i < x->nsem; i++) free(x->sem[i]);
+  free(x->sem);
+  for (int i = 0; i < x->nmacro; i++) { free(x->macro[i]); free(x->mbody[i]); }
+  free(x->macro); free(x->mbody); free(x->mlen);
+  free(x->hash);
+  free(x);
+}
+
+const char *rvg_lex_attr(const rvg_entry *e, const char *key)
+{
+  for (int i = 0; i < e->nattr; i++)
+    if (strcmp(e->attr[i].key, key) == 0) return e->attr[i].val;
+  return NULL;
+}
+
+/* Collect the entries of spelling w that allow morphology flag m (0 =
+** exact); returns how many were added. */
+static int collect(const rvg_lexicon *x, const char *w, int m, rvg_lookup *out)
+{
+  int added = 0;
+  for (int i = find_first(x, w); i >= 0 && out->n < 16; i = x->e[i].next)
+    if (m == 0 || (x->e[i].morph & m)) { out->idx[out->n++] = i; added++; }
+  return added;
+}
+
+static int is_number(const char *w)
+{
+  const char *p = w;
+  if (*p == '-' || *p == '+') p++;
+  int digits = 0, dot = 0;
+  for (; *p; p++) {
+    if (isdigit((unsigned char)*p)) digits++;
+    else if (*p == '.' && !dot) dot = 1;
+    else return 0;
+  }
+  return digits > 0;
+}
+
+static int is_name_word(const char *w)
+{
+  size_t n = strlen(w);
+  if (n >= 2 && (w[0] == '\'' || w[0] == '"') && w[n - 1] == w[0]) return n > 2;
+  if (!isalpha((unsigned char)w[0])) return 0;
+  int digit = 0;
+  for (const char *p = w; *p; p++) {
+    if (isdigit((unsigned char)*p)) digit = 1;
+    else if (!isalnum((unsigned char)*p) && *p != '_') return 0;
+  }
+  return digit;
+}
+
+/* Try stem = word minus cut chars plus add, for flag m. */
+static int try_stem(const rvg_lexicon *x, const char *w, size_t cut,
+                    const char *add, int m, const char *suffix, rvg_lookup *out)
+{
+  size_t n = strlen(w);
+  char stem[64];
+  if (n <= cut + 1 || n - cut + strlen(add) >= sizeof stem) return 0;
+  memcpy(stem, w, n - cut);
+  strcpy(stem + n - cut, add);
+  if (!collect(x, stem, m, out)) return 0;
+  snprintf(out->stem, sizeof out->stem, "%s", stem);
+  snprintf(out->suffix, sizeof out->suffix, "%s", suffix);
+  return 1;
+}
+
+static int ends(const char *w, const char *suf)
+{
+  size_t n = strlen(w), k = strlen(suf);
+  return n > k && strcmp(w + n - k, suf) == 0;
+}
+
+int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
+{
+  out->n = 0;
+  out->suffix[0] = '\0';
+  snprintf(out->stem, sizeof out->stem, "%s", word);
+  if (collect(x, word, 0, out)) return out->n;
+  const int N = RVG_MORPH_NOUN, V = RVG_MORPH_VERB, NV = N | V;
+  size_t n = strlen(word);
+  if (ends(word, "ies") && try_stem(x, word, 3, "y", NV, "s", out)) return out->n;
+  if (ends(word, "es") && try_stem(x, word, 2, "", NV, "s", out)) return out->n;
+  if (ends(word, "s") && !ends(word, "ss") && try_stem(x, word, 1, "", NV, "s", out)) return out->n;
+  if (ends(word, "ing")) {
+    if (try_stem(x, word, 3, "", V, "ing", out) || try_stem(x, word, 3, "e", V, "ing", out))
+      return out->n;
+    if (n > 5 && word[n - 4] == word[n - 5] && try_stem(x, word, 4, "", V, "ing", out)) return out->n;
+  }
+  if (ends(word, "ed")) {
+    if (try_stem(x, word, 2, "", V, "ed", out) || try_stem(x, word, 1, "", V, "ed", out))
+      return out->n;
+    if (ends(word, "ied") && try_stem(x, word, 3, "y", V, "ed", out)) return out->n;
+    if (n > 4 && word[n - 3] == word[n - 4] && try_stem(x, word, 3, "", V, "ed", out)) return out->n;
+  }
+  int cls = word[0] == '[' ? RVG_CLASS_COORD : is_number(word) ? RVG_CLASS_NUMBER
+          : is_name_word(word) ? RVG_CLASS_NAME : RVG_CLASS_NONE;
+  if (cls != RVG_CLASS_NONE)
+    for (int i = 0; i < x->n && out->n < 16; i++)
+      if (x->e[i].cls == cls) out->idx[out->n++] = i;
+  if (cls == RVG_CLASS_NAME && out->n && (word[0] == '\'' || word[0] == '"')) {
+    snprintf(out->stem, sizeof out->stem, "%.*s", (int)(strlen(word) - 2), word + 1);
+  }
+  return out->n;
+}
+
+static void write_sem(FILE *f, const rvg_lexicon *x, const rvg_word *v)
+{
+  for (int i = 0; i < x->nsem; i++) {
+    char c = rvg_vec_get(v, x->snw, i);
+    if (c != '?') fprintf(f, " %c%s", c, x->sem[i]);
+  }
+}
+
+int rvg_lex_write(const rvg_lexicon *x, const char *path)
+{
+  FILE *f = fopen(path, "w");
+  if (!f) return -1;
+  if (x->nsem) {
+    fprintf(f, "semantic_features");
+    for (int i = 0; i < x->nsem; i++) fprintf(f, " %s", x->sem[i]);
+    fprintf(f, "\n");
+  }
+  fprintf(f, "entries\n");                /* macros are written expanded */
+  for (int i = 0; i < x->n; i++) {
+    const rvg_entry *e = &x->e[i];
+    static const char *cls[] = { "", "number", "coord", "name" };
+    if (e->cls) fprintf(f, "class %s cat", cls[e->cls]);
+    else fprintf(f, "e %s cat", e->spelling);
+    for (int k = 0; k < e->nprod; k++) fprintf(f, " %s", x->g->prod[e->prod[k]].name);
+    if (e->sem) { fprintf(f, " sem"); write_sem(f, x, e->sem); }
+    for (int k = 0; k < e->nattr; k++) fprintf(f, " attr %s %s", e->attr[k].key, e->attr[k].val);
+    if (e->morph & RVG_MORPH_NOUN) fprintf(f, " morph noun");
+    if (e->morph & RVG_MORPH_VERB) fprintf(f, " morph verb");
+    fprintf(f, "\n");
+  }
+  return fclose(f) == 0 ? 0 : -1;
+}

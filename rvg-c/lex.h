@@ -1,0 +1,83 @@
+/*
+** lex.h -- RVG lexicons: the .lex loader, lookup and morphology.
+*/
+#ifndef rvg_lex_h
+#define rvg_lex_h
+
+#include <stddef.h>
+#include "syn.h"
+
+enum rvg_class {                     /* token classes (extension) */
+  RVG_CLASS_NONE,                    /* an ordinary spelled entry */
+  RVG_CLASS_NUMBER,                  /* any number: 90, -5, 3.75 */
+  RVG_CLASS_COORD,                   /* [8,0,0], (8, 0, 0), 8 0 0 */
+  RVG_CLASS_NAME                     /* an unknown name with a digit: part4 */
+};
+
+enum {                               /* morphology flags (extension) */
+  RVG_MORPH_NOUN = 1,                /* accepts plural -s/-es/-ies */
+  RVG_MORPH_VERB = 2                 /* accepts -s, -ed, -ing */
+};
+
+typedef struct rvg_attr {
+  char *key;                         /* attribute name: colour, task ... */
+  char *val;                         /* its value: red, stack ... */
+} rvg_attr;
+
+typedef struct rvg_entry {
+  char *spelling;                    /* lower-cased spelling ('_' = space) */
+  int cls;                           /* enum rvg_class */
+  int *prod;                         /* production indices, in order */
+  int nprod;                         /* how many */
+  rvg_word *sem;                     /* semantic vector, or NULL */
+  rvg_attr *attr;                    /* attributes for Pragma */
+  int nattr;                         /* how many */
+  int morph;                         /* RVG_MORPH_* flags */
+  int line;                          /* source line, for the editor */
+  int next;                          /* next entry, same spelling, or -1 */
+} rvg_entry;
+
+typedef struct rvg_lexicon {
+  const rvg_grammar *g;              /* grammar the indices refer to */
+  rvg_entry *e;                      /* entries in file order */
+  int n;                             /* how many */
+  int nsem;                          /* semantic features (extension) */
+  int snw;                           /* words per half of a sem vector */
+  char **sem;                        /* their names */
+  int nmacro;                        /* macros (kept for the editor) */
+  char **macro;                      /* their names */
+  int **mbody;                       /* their production lists */
+  int *mlen;                         /* their lengths */
+  int *hash;                         /* open-addressing table of entry idx */
+  int hsize;                         /* its size (power of two) */
+  int extended;                      /* uses any extension: robot tokenizer */
+  int maxwords;                      /* longest multiword spelling */
+} rvg_lexicon;
+
+/* Load a lexicon for grammar g; NULL with file:line:col message. */
+rvg_lexicon *rvg_lex_parse(const rvg_grammar *g, const char *file,
+                           const char *src, size_t len, char *err,
+                           size_t errsize);
+rvg_lexicon *rvg_lex_load(const rvg_grammar *g, const char *path,
+                          char *err, size_t errsize);
+void rvg_lex_free(rvg_lexicon *x);
+/* Rebuild the lookup table after the editor changed entries. */
+int rvg_lex_rehash(rvg_lexicon *x);
+
+/* The result of looking a word up. */
+typedef struct rvg_lookup {
+  int idx[16];                       /* matching entries, in file order */
+  int n;                             /* how many */
+  char stem[64];                     /* stem found (the word if exact) */
+  char suffix[8];                    /* inflection stripped: "s", "ing".. */
+} rvg_lookup;
+
+/* Look up a word (lower-case); classes are tried after spellings and
+** morphology.  Returns the number of entries found. */
+int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out);
+/* The value of attribute key on entry e, or NULL. */
+const char *rvg_lex_attr(const rvg_entry *e, const char *key);
+/* Write the lexicon back in .lex format (used by the editor). */
+int rvg_lex_write(const rvg_lexicon *x, const char *path);
+
+#endif

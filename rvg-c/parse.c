@@ -1,0 +1,795 @@
+/*
+** parse.c -- the RVG parser: CSSR, CPSR, two strategies.
+**
+** The CSSR (Current Syntactic State Register) is a ternary vector; each
+** word's lexicon entry lists the productions that may fire while it is
+** current, and a production fires when the CSSR matches its condition,
+** then changes the CSSR.  The CPSR (Current Predicative State Register)
+** is the chain of events a path has gone through: productions fired, the
+** words they consumed, and the semantic frames opened by `open`; each
+** frame carries a semantic ternary vector that every lexed word's own
+** semantic vector must match, so semantics rejects a path as soon as a
+** word does not fit ("the red green block").
+**
+** Two strategies share this machinery.  RVG_BACKTRACK is the public
+** reference (glennblank/rvg 0.4, rvgprocessor.py) step for step: one live
+** state register, first matching production fires and is removed from the
+** word's list copy, rescan from the start, `save` copies the state into a
+** boundary register, and when a word's entries are exhausted the most
+** recent register resumes.  RVG_QUEUE is the thesis's description
+** (Werkman 1986, 4.1.1): every matching production yields a CSSR copy;
+** copies that lexed wait in the queue of the next word; identical copies
+** (same CSSR and short-term memory) are merged, which keeps the queue
+** bounded by the number of distinct states and the parse linear.  Both
+** keep a single short-term-memory register for centre embedding.  Events
+** live in a per-sentence arena; paths share prefixes.
+*/
+#include <ctype.h>
+#include <stdlib.h>
+#include <string.h>
+#include "parse.h"
+
+/* ---------------------------------------------------------------- arena */
+
+typedef struct block {
+  struct block *next;                /* older block */
+  size_t used, size;                 /* bytes used / available */
+  max_align_t data[];                /* the memory */
+} block;
+
+struct rvg_arena {
+  block *head;                       /* newest block */
+  size_t total;                      /* bytes handed out since reset */
+};
+
+static void *arena_alloc(rvg_arena *a, size_t n)
+{
+  n = (n + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+  if (!a->head || a->head->used + n > a->head->size) {
+    size_t size = n > 65536 ? n : 65536;
+    block *b = malloc(sizeof *b + size);
+    if (!b) return NULL;
+    b->next = a->head;
+    b->used = 0;
+    b->size = size;
+    a->head = b;
+  }
+  void *p = (char *)a->head->data + a->head->used;
+  a->head->used += n;
+  a->total += n;
+  return p;
+}
+
+static void arena_reset(rvg_arena *a)
+{
+  block *b = a->head;                /* keep the newest block only */
+  if (!b) return;
+  block *o = b->next;
+  while (o) { block *n = o->next; free(o); o = n; }
+  b->next = NULL;
+  b->used = 0;
+  a->total = 0;
+}
+
+static void arena_free(rvg_arena *a)
+{
+  block *b = a->head;
+  while (b) { block *n = b->next; free(b); b = n; }
+  a->head = NULL;
+}
+
+/* ------------------------------------------------------------- sentences */
+
+static int push_word(rvg_sentence *s, char ***words, int *cap, char *w)
+{
+  if (s->n + 1 >= *cap) {
+    int nc = *cap ? *cap * 2 : 16;
+    char **nw = realloc(*words, sizeof(char *) * (size_t)nc);
+    if (!nw) return -1;
+    *words = nw;
+    *cap = nc;
+  }
+  (*words)[s->n++] = w;
+  return 0;
+}
+
+static int is_num_tok(const char *w)
+{
+  const char *p = w;
+  if (*p == '-' || *p == '+') p++;
+  if (!isdigit((unsigned char)*p)) return 0;
+  while (isdigit((unsigned char)*p) || *p == '.') p++;
+  return *p == '\0';
+}
+
+int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
+{
+  memset(s, 0, sizeof *s);
+  size_t len = strlen(line);
+  /* room for the words, separators and up to two inserted characters */
+  char *buf = malloc(2 * len + 16);
+  char **words = NULL;
+  int cap = 0;
+  if (!buf) return -1;
+  s->buf = buf;
+  char *out = buf;
+  if (!x->extended) {                 /* the reference tokenizer */
+    char *tmp = malloc(len + 3), *t = tmp;
+    if (!tmp) return -1;
+    int dot = 0, q = 0;
+    for (const char *c = line; *c; c++) {
+      char ch = (char)tolower((unsigned char)*c);
+      if (ch == '.' && !dot) { *t++ = ' '; dot = 1; }
+      else if (ch == '?' && !q) { *t++ = ' '; q = 1; }
+      *t++ = ch;
+    }
+    *t = '\0';
+    for (char *c = tmp; *c;) {
+      while (*c && isspace((unsigned char)*c)) c++;
+      if (!*c) break;
+      char *w = out;
+      while (*c && !isspace((unsigned char)*c)) *out++ = *c++;
+      *out++ = '\0';
+      if (push_word(s, &words, &cap, w) < 0) { free(tmp); return -1; }
+    }
+    free(tmp);
+  } else {                            /* the robot tokenizer */
+    const char *c = line;
+    while (*c) {
+      unsigned char ch = (unsigned char)*c;
+      if (isspace(ch)) { c++; continue; }
+      char *w = out;
+      if (isdigit(ch) || ((ch == '-' || ch == '+') && isdigit((unsigned char)c[1]))) {
+        *out++ = (char)*c++;
+        while (isdigit((unsigned char)*c) || (*c == '.' && isdigit((unsigned char)c[1]))) *out++ = *c++;
+      } else if (isalpha(ch) || ch == '_') {
+        while (isalnum((unsigned char)*c) || *c == '_' ||
+               (*c == '\'' && isalpha((unsigned char)c[1]) && out > w))
+          *out++ = (char)tolower((unsigned char)*c++);
+      } else if ((ch == '\'' || ch == '"') && strchr(c + 1, (char)ch)) {
+        const char *end = strchr(c + 1, (char)ch);
+        *out++ = (char)ch;
+        for (c++; c < end; c++) if (!isspace((unsigned char)*c)) *out++ = (char)tolower((unsigned char)*c);
+        *out++ = (char)ch;
+        c = end + 1;
+      } else {
+        *out++ = ch == '!' ? '.' : (char)ch;
+        c++;
+      }
+      *out++ = '\0';
+      if (push_word(s, &words, &cap, w) < 0) return -1;
+    }
+    /* join coordinates: [a,b,c] (a,b,c) a,b,c a b c */
+    int m = 0;
+    for (int i = 0; i < s->n; i++) {
+      int j = i, open = 0, k = 0;
+      const char *num[3];
+      if (words[j][0] == '[' || words[j][0] == '(') { open = words[j][0]; j++; }
+      while (k < 3 && j < s->n && is_num_tok(words[j])) {
+        num[k++] = words[j++];
+        if (k < 3 && j < s->n && words[j][0] == ',' && !words[j][1]) j++;
+      }
+      int ok = k == 3;
+      if (ok && open) ok = j < s->n && words[j][0] == (open == '[' ? ']' : ')') && !words[j][1];
+      if (ok) {
+        if (open) j++;
+        char *w = out;
+        out += sprintf(out, "[%s,%s,%s]", num[0], num[1], num[2]) + 1;
+        words[m++] = w;
+        i = j - 1;
+      } else words[m++] = words[i];
+    }
+    s->n = m;
+    /* join multiword spellings (longest first) */
+    m = 0;
+    for (int i = 0; i < s->n; i++) {
+      int joined = 0;
+      for (int k = x->maxwords; k >= 2 && !joined; k--) {
+        if (i + k > s->n) continue;
+        char tmp[256];
+        size_t t = 0;
+        int fits = 1;
+        for (int q = 0; q < k && fits; q++) {
+          size_t l = strlen(words[i + q]);
+          if (t + l + 2 >= sizeof tmp) fits = 0;
+          else { if (q) tmp[t++] = '_'; memcpy(tmp + t, words[i + q], l); t += l; }
+        }
+        tmp[t] = '\0';
+        rvg_lookup lk;
+        if (fits && rvg_lex_lookup(x, tmp, &lk) && x->e[lk.idx[0]].cls == RVG_CLASS_NONE) {
+          char *w = out;
+          memcpy(out, tmp, t + 1);
+          out += t + 1;
+          words[m++] = w;
+          i += k - 1;
+          joined = 1;
+        }
+      }
+      if (!joined) words[m++] = words[i];
+    }
+    s->n = m;
+    if (s->n && (strcmp(words[s->n - 1], ".") == 0 || strcmp(words[s->n - 1], "?") == 0)) {
+      /* already ends properly */
+    } else if (s->n) {
+      char *w = out;
+      *out++ = '.'; *out++ = '\0';
+      if (push_word(s, &words, &cap, w) < 0) return -1;
+    }
+  }
+  s->word = words;
+  s->lk = calloc((size_t)(s->n ? s->n : 1), sizeof(rvg_lookup));
+  if (!s->lk) return -1;
+  for (int i = 0; i < s->n; i++) rvg_lex_lookup(x, s->word[i], &s->lk[i]);
+  return 0;
+}
+
+void rvg_sentence_free(rvg_sentence *s)
+{
+  free(s->word);
+  free(s->lk);
+  free(s->buf);
+  memset(s, 0, sizeof *s);
+}
+
+/* ---------------------------------------------------------------- events */
+
+static const rvg_event start_event = { NULL, RVG_EV_START, -1, -1, -1, 0, NULL };
+
+/* Length this event adds to the trace. */
+static size_t ev_len(const rvg_parser *p, const rvg_sentence *s, int kind,
+                     int prod, int word)
+{
+  switch (kind) {
+    case RVG_EV_STORE: return 9;            /* "storeRel:" */
+    case RVG_EV_RESTORE: return 11;         /* "restoreRel:" */
+    case RVG_EV_FIRE:
+      return strlen(p->g->prod[prod].name) + 1 +
+             (word >= 0 ? strlen(s->word[word]) + 1 : 0);
+    default: return 0;
+  }
+}
+
+static const rvg_event *ev_push(rvg_parser *p, const rvg_sentence *s,
+                                const rvg_event *prev, int kind, int prod,
+                                int word, int entry, const rvg_word *fsem)
+{
+  rvg_event *e = arena_alloc(p->arena, sizeof *e);
+  if (!e) return NULL;
+  e->prev = prev;
+  e->kind = kind;
+  e->prod = prod;
+  e->word = word;
+  e->entry = entry;
+  e->tlen = prev->tlen + ev_len(p, s, kind, prod, word);
+  e->fsem = kind == RVG_EV_OPEN ? NULL : fsem;
+  return e;
+}
+
+int rvg_parse_steps(const rvg_event *ev, const rvg_event ***out)
+{
+  int n = 0;
+  for (const rvg_event *e = ev; e && e->kind != RVG_EV_START; e = e->prev) n++;
+  *out = malloc(sizeof(rvg_event *) * (size_t)(n ? n : 1));
+  if (!*out) return -1;
+  int i = n;
+  for (const rvg_event *e = ev; e && e->kind != RVG_EV_START; e = e->prev) (*out)[--i] = e;
+  return n;
+}
+
+size_t rvg_parse_trace(const rvg_parser *p, const rvg_sentence *s,
+                       const rvg_event *ev, char *buf, size_t size)
+{
+  const rvg_event **st;
+  int n = rvg_parse_steps(ev, &st);
+  size_t k = 0;
+  if (size) buf[0] = '\0';
+  if (n < 0) return 0;
+  for (int i = 0; i < n; i++) {
+    const rvg_event *e = st[i];
+    char piece[300];
+    piece[0] = '\0';
+    if (e->kind == RVG_EV_STORE) strcpy(piece, "storeRel:");
+    else if (e->kind == RVG_EV_RESTORE) strcpy(piece, "restoreRel:");
+    else if (e->kind == RVG_EV_FIRE) {
+      if (e->word >= 0) snprintf(piece, sizeof piece, "%s:%s ", p->g->prod[e->prod].name, s->word[e->word]);
+      else snprintf(piece, sizeof piece, "%s:", p->g->prod[e->prod].name);
+    }
+    size_t l = strlen(piece);
+    if (k + l < size) memcpy(buf + k, piece, l + 1);
+    k += l;
+  }
+  free(st);
+  while (k > 0 && k <= size && buf[k - 1] == ' ') buf[--k] = '\0';
+  if (size && k >= size) buf[size - 1] = '\0';
+  return k;
+}
+
+void rvg_parse_result(const rvg_parser *p, const rvg_sentence *s, char *buf,
+                      size_t size)
+{
+  char *t = malloc(size);
+  if (!t) { snprintf(buf, size, "out of memory"); return; }
+  switch (p->status) {
+    case RVG_OK:
+      rvg_parse_trace(p, s, p->path, t, size);
+      snprintf(buf, size, "parse succeeds: %s", t);
+      break;
+    case RVG_UNKNOWN:
+      snprintf(buf, size, "%s is not in lexicon", s->word[p->unknown]);
+      break;
+    case RVG_ENDFAIL:
+      snprintf(buf, size, "parse reaches end of sentence but fails to match final state");
+      break;
+    case RVG_NOMEM:
+      snprintf(buf, size, "out of memory");
+      break;
+    default:
+      rvg_parse_trace(p, s, p->furthest, t, size);
+      snprintf(buf, size, "Parse fails at: %s", t);
+      break;
+  }
+  free(t);
+}
+
+/* -------------------------------------------------------- shared helpers */
+
+int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
+                   int strategy)
+{
+  memset(p, 0, sizeof *p);
+  p->g = g;
+  p->x = x;
+  p->strategy = strategy;
+  p->budget = 2000000;
+  p->arena = calloc(1, sizeof *p->arena);
+  return p->arena ? 0 : -1;
+}
+
+void rvg_parse_free(rvg_parser *p)
+{
+  if (p->arena) { arena_free(p->arena); free(p->arena); }
+  p->arena = NULL;
+}
+
+static rvg_word *vdup(rvg_parser *p, const rvg_word *v, int nw)
+{
+  rvg_word *c = arena_alloc(p->arena, sizeof(rvg_word) * 2 * (size_t)nw);
+  if (c) rvg_vec_copy(c, v, nw);
+  return c;
+}
+
+/* Does production pr, lexing entry en, pass its semantic test on a path
+** whose current frame has semantics fsem?  A production that opens a
+** frame before it lexes starts from an all-? frame and always passes. */
+static int sem_ok(const rvg_parser *p, int pr, int en, const rvg_word *fsem)
+{
+  const rvg_prod *q = &p->g->prod[pr];
+  const rvg_entry *e = &p->x->e[en];
+  if (!q->lexes || !e->sem || !fsem) return 1;
+  for (int k = 0; k < q->nact; k++) {
+    if (q->act[k].kind == RVG_ACT_OPEN) return 1;
+    if (q->act[k].kind == RVG_ACT_LEX) break;
+  }
+  return rvg_vec_match(fsem, e->sem, p->x->snw);
+}
+
+/* The frame semantics after lexing entry en into a frame with fsem. */
+static const rvg_word *sem_after(rvg_parser *p, int en, const rvg_word *fsem)
+{
+  const rvg_entry *e = &p->x->e[en];
+  if (!e->sem) return fsem;
+  rvg_word *v = arena_alloc(p->arena, sizeof(rvg_word) * 2 * (size_t)p->x->snw);
+  if (!v) return NULL;
+  if (fsem) rvg_vec_copy(v, fsem, p->x->snw);
+  else rvg_vec_clear(v, p->x->snw);
+  rvg_vec_change(v, e->sem, p->x->snw);
+  return v;
+}
+
+static void trace_line(rvg_parser *p, const char *what, const char *name,
+                       const char *word, const rvg_word *cssr,
+                       const rvg_event *ev)
+{
+  char vec[2048];
+  if (!p->trace) return;
+  rvg_vec_format(cssr, p->g->nw, p->g->nfeat, p->g->feat, 0, vec, sizeof vec);
+  fprintf(p->trace, "  %-9s %s%s%s  CSSR: %s", what, name, word ? ":" : "", word ? word : "", vec);
+  /* the CPSR: words of the current frame */
+  const rvg_event *e = ev;
+  char frame[512];
+  size_t k = 0;
+  frame[0] = '\0';
+  int role = -1;
+  for (; e && e->kind != RVG_EV_START; e = e->prev) {
+    if (e->kind == RVG_EV_OPEN) { role = e->prod; break; }
+  }
+  (void)k;
+  if (role >= 0) {
+    snprintf(frame, sizeof frame, "  CPSR: frame %s", p->g->role[role]);
+    fprintf(p->trace, "%s", frame);
+  }
+  fprintf(p->trace, "\n");
+}
+
+/* -------------------------------------------------- backtracking strategy */
+
+typedef struct bstate {
+  rvg_word *vec;                     /* the CSSR */
+  int word;                          /* current token */
+  int entry;                         /* which of its lexicon entries */
+  int *list;                         /* copy of that entry's productions */
+  int nlist;                         /* how many remain */
+  int scan;                          /* scan position */
+  const rvg_event *ev;               /* trace and CPSR so far */
+} bstate;
+
+static int load_list(rvg_parser *p, const rvg_sentence *s, bstate *st)
+{
+  const rvg_entry *e = &p->x->e[s->lk[st->word].idx[st->entry]];
+  st->list = arena_alloc(p->arena, sizeof(int) * (size_t)(e->nprod + 1));
+  if (!st->list) return -1;
+  memcpy(st->list, e->prod, sizeof(int) * (size_t)e->nprod);
+  st->nlist = e->nprod;
+  st->scan = 0;
+  return 0;
+}
+
+static int copy_state(rvg_parser *p, bstate *dst, const bstate *src)
+{
+  int nw = p->g->nw;
+  *dst = *src;
+  dst->vec = vdup(p, src->vec, nw);
+  dst->list = arena_alloc(p->arena, sizeof(int) * (size_t)(src->nlist + 1));
+  if (!dst->vec || !dst->list) return -1;
+  memcpy(dst->list, src->list, sizeof(int) * (size_t)src->nlist);
+  return 0;
+}
+
+static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
+{
+  const rvg_grammar *g = p->g;
+  int nw = g->nw, nb = g->nbound;
+  bstate st, *reg = NULL;
+  int *resume = NULL, nres = 0, capres = 0;
+  rvg_word *stm = vdup(p, g->init, nw);      /* RelClauseReg */
+  st.vec = vdup(p, g->init, nw);
+  if (!stm || !st.vec) return RVG_NOMEM;
+  rvg_vec_clear(stm, nw);
+  if (nb && !(reg = arena_alloc(p->arena, sizeof *reg * (size_t)nb))) return RVG_NOMEM;
+  st.word = 0;
+  st.entry = 0;
+  st.ev = &start_event;
+  st.list = NULL;
+  st.nlist = 0;
+  st.scan = 0;
+  p->furthest = &start_event;
+  if (s->lk[0].n == 0) { p->unknown = 0; return RVG_UNKNOWN; }
+  int first = 1, status = RVG_FAIL;
+  while (first || nres > 0) {
+    if (!first) {                      /* resume the most recent register */
+      int b = resume[--nres];
+      if (copy_state(p, &st, &reg[b]) < 0) { status = RVG_NOMEM; goto done; }
+      if (p->trace) fprintf(p->trace, "  backtrack from %s\n", g->bound[b]);
+    }
+    first = 0;
+    const rvg_lookup *lk = &s->lk[st.word];
+    while (st.entry < lk->n || st.scan < st.nlist) {
+      if (st.scan >= st.nlist) {
+        if (load_list(p, s, &st) < 0) { status = RVG_NOMEM; goto done; }
+      }
+      while (st.scan < st.nlist) {
+        int pr = st.list[st.scan];
+        const rvg_prod *q = &g->prod[pr];
+        int en = s->lk[st.word].idx[st.entry];
+        if (++p->steps > p->budget) { p->exhausted = 1; status = RVG_FAIL; goto done; }
+        if (!rvg_vec_match(st.vec, q->cond, nw) || !sem_ok(p, pr, en, st.ev->fsem)) {
+          st.scan++;
+          continue;
+        }
+        memmove(st.list + st.scan, st.list + st.scan + 1, sizeof(int) * (size_t)(st.nlist - st.scan - 1));
+        st.nlist--;
+        st.scan = 0;
+        int lexed = 0;
+        for (int k = 0; k < q->nact && !lexed; k++) {
+          const rvg_action *a = &q->act[k];
+          const rvg_event *ne = NULL;
+          switch (a->kind) {
+            case RVG_ACT_SAVE:
+              if (copy_state(p, &reg[a->arg], &st) < 0) { status = RVG_NOMEM; goto done; }
+              if (nres == capres) {
+                int nc = capres ? capres * 2 : 16;
+                int *nr = realloc(resume, sizeof(int) * (size_t)nc);
+                if (!nr) { status = RVG_NOMEM; goto done; }
+                resume = nr;
+                capres = nc;
+              }
+              resume[nres++] = a->arg;
+              if (p->trace) fprintf(p->trace, "  save:%s\n", g->bound[a->arg]);
+              break;
+            case RVG_ACT_STOREREL:
+              rvg_vec_change(stm, st.vec, nw);
+              ne = ev_push(p, s, st.ev, RVG_EV_STORE, -1, -1, -1, st.ev->fsem);
+              break;
+            case RVG_ACT_RESTOREREL:
+              rvg_vec_clear(st.vec, nw);
+              rvg_vec_change(st.vec, stm, nw);
+              ne = ev_push(p, s, st.ev, RVG_EV_RESTORE, -1, -1, -1, st.ev->fsem);
+              break;
+            case RVG_ACT_OPEN:
+              ne = ev_push(p, s, st.ev, RVG_EV_OPEN, a->arg, -1, -1, NULL);
+              break;
+            case RVG_ACT_LEX: {
+              const rvg_word *fs = sem_after(p, en, st.ev->fsem);
+              if (p->x->e[en].sem && !fs) { status = RVG_NOMEM; goto done; }
+              ne = ev_push(p, s, st.ev, RVG_EV_FIRE, pr, st.word, en, fs);
+              lexed = 1;
+              break;
+            }
+          }
+          if (a->kind != RVG_ACT_SAVE) {
+            if (!ne) { status = RVG_NOMEM; goto done; }
+            st.ev = ne;
+          }
+          if (lexed) {
+            trace_line(p, "lex", q->name, s->word[st.word], st.vec, st.ev);
+            st.word++;
+            if (st.word == s->n) {
+              if (rvg_vec_match(st.vec, g->prod[g->initfinal].cond, nw)) {
+                p->path = st.ev;
+                status = RVG_OK;
+              } else status = RVG_ENDFAIL;
+              goto done;
+            }
+            if (s->lk[st.word].n == 0) { p->unknown = st.word; status = RVG_UNKNOWN; goto done; }
+            st.entry = 0;
+            if (load_list(p, s, &st) < 0) { status = RVG_NOMEM; goto done; }
+            lk = &s->lk[st.word];
+          }
+        }
+        rvg_vec_change(st.vec, q->change, nw);
+        if (!lexed) {
+          const rvg_event *ne = ev_push(p, s, st.ev, RVG_EV_FIRE, pr, -1, -1, st.ev->fsem);
+          if (!ne) { status = RVG_NOMEM; goto done; }
+          st.ev = ne;
+          trace_line(p, "fire", q->name, NULL, st.vec, st.ev);
+        }
+      }
+      st.entry++;
+      st.scan = 0;
+      st.nlist = 0;
+    }
+    if (st.ev->tlen > p->furthest->tlen) p->furthest = st.ev;
+  }
+done:
+  free(resume);
+  return status;
+}
+
+/* -------------------------------------------------------- queue strategy */
+
+typedef struct qpath {
+  rvg_word *vec;                     /* this copy of the CSSR */
+  rvg_word *stm;                     /* its short-term memory register */
+  const rvg_event *ev;               /* its trace and CPSR */
+  const unsigned char *left;         /* productions left (explored set) */
+  int nleft;                         /* length of left, 0 in queues */
+} qpath;
+
+typedef struct qset {                /* a queue with duplicate merging */
+  qpath *v;                          /* paths in arrival order */
+  int n, cap;                        /* count and capacity */
+  unsigned *hash;                    /* open addressing over v indices+1 */
+  int hcap;                          /* table size (power of two) */
+} qset;
+
+static unsigned vhash(const qpath *x, int nw)
+{
+  unsigned long long h = 1469598103934665603ull;
+  for (int i = 0; i < 2 * nw; i++) { h ^= x->vec[i]; h *= 1099511628211ull; }
+  for (int i = 0; i < 2 * nw; i++) { h ^= x->stm[i]; h *= 1099511628211ull; }
+  for (int i = 0; i < x->nleft; i++) { h ^= x->left[i]; h *= 1099511628211ull; }
+  return (unsigned)(h ^ (h >> 32));
+}
+
+static int same_path(const qpath *a, const qpath *b, int nw)
+{
+  return rvg_vec_equal(a->vec, b->vec, nw) && rvg_vec_equal(a->stm, b->stm, nw) &&
+         a->nleft == b->nleft && (a->nleft == 0 || memcmp(a->left, b->left, (size_t)a->nleft) == 0);
+}
+
+/* Add a path unless an equal one (same CSSR, memory and, for explored
+** sets, productions left) is there; 1 if added, 0 if merged, -1 when out
+** of memory. */
+static int qset_add(rvg_parser *p, qset *q, const qpath *x)
+{
+  int nw = p->g->nw;
+  if (q->n * 2 >= q->hcap) {
+    int nc = q->hcap ? q->hcap * 2 : 64;
+    unsigned *nh = arena_alloc(p->arena, sizeof(unsigned) * (size_t)nc);
+    if (!nh) return -1;
+    memset(nh, 0, sizeof(unsigned) * (size_t)nc);
+    for (int i = 0; i < q->n; i++) {
+      unsigned k = vhash(&q->v[i], nw) & (unsigned)(nc - 1);
+      while (nh[k]) k = (k + 1) & (unsigned)(nc - 1);
+      nh[k] = (unsigned)i + 1;
+    }
+    q->hash = nh;
+    q->hcap = nc;
+  }
+  unsigned k = vhash(x, nw) & (unsigned)(q->hcap - 1);
+  while (q->hash[k]) {
+    if (same_path(&q->v[q->hash[k] - 1], x, nw)) return 0;
+    k = (k + 1) & (unsigned)(q->hcap - 1);
+  }
+  if (q->n == q->cap) {
+    int nc = q->cap ? q->cap * 2 : 16;
+    qpath *nv = arena_alloc(p->arena, sizeof(qpath) * (size_t)nc);
+    if (!nv) return -1;
+    if (q->n) memcpy(nv, q->v, sizeof(qpath) * (size_t)q->n);
+    q->v = nv;
+    q->cap = nc;
+  }
+  q->v[q->n] = *x;
+  q->hash[k] = (unsigned)++q->n;
+  return 1;
+}
+
+typedef struct qctx {
+  rvg_parser *p;                     /* the parser */
+  const rvg_sentence *s;             /* the sentence */
+  int word;                          /* current token */
+  int en;                            /* lexicon entry being explored */
+  qset *next;                        /* queue for the next word */
+  qset seen;                         /* states already explored here */
+  int status;                        /* RVG_OK once accepted */
+  int reached_end;                   /* a path lexed the last word */
+} qctx;
+
+/* Explore every order of firing the remaining productions of one entry
+** from path x; lexing copies go to the next word's queue. */
+static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft)
+{
+  rvg_parser *p = c->p;
+  const rvg_grammar *g = p->g;
+  const rvg_entry *e = &p->x->e[c->en];
+  int nw = g->nw;
+  for (int i = 0; i < e->nprod && c->status != RVG_OK; i++) {
+    if (!left[i]) continue;
+    int pr = e->prod[i];
+    const rvg_prod *q = &g->prod[pr];
+    if (++p->steps > p->budget) { p->exhausted = 1; return 0; }
+    if (!rvg_vec_match(x->vec, q->cond, nw) || !sem_ok(p, pr, c->en, x->ev->fsem)) continue;
+    qpath y;
+    y.vec = vdup(p, x->vec, nw);
+    y.stm = vdup(p, x->stm, nw);
+    y.ev = x->ev;
+    y.left = NULL;
+    y.nleft = 0;
+    unsigned char *l2 = arena_alloc(p->arena, (size_t)e->nprod + 1);
+    if (!y.vec || !y.stm || !l2) return -1;
+    memcpy(l2, left, (size_t)e->nprod);
+    l2[i] = 0;
+    int lexed = 0;
+    for (int k = 0; k < q->nact && !lexed; k++) {
+      const rvg_action *a = &q->act[k];
+      const rvg_event *ne = NULL;
+      switch (a->kind) {
+        case RVG_ACT_SAVE: continue;       /* every path is kept anyway */
+        case RVG_ACT_STOREREL:
+          rvg_vec_change(y.stm, y.vec, nw);
+          ne = ev_push(p, c->s, y.ev, RVG_EV_STORE, -1, -1, -1, y.ev->fsem);
+          break;
+        case RVG_ACT_RESTOREREL:
+          rvg_vec_clear(y.vec, nw);
+          rvg_vec_change(y.vec, y.stm, nw);
+          ne = ev_push(p, c->s, y.ev, RVG_EV_RESTORE, -1, -1, -1, y.ev->fsem);
+          break;
+        case RVG_ACT_OPEN:
+          ne = ev_push(p, c->s, y.ev, RVG_EV_OPEN, a->arg, -1, -1, NULL);
+          break;
+        case RVG_ACT_LEX: {
+          const rvg_word *fs = sem_after(p, c->en, y.ev->fsem);
+          if (e->sem && !fs) return -1;
+          ne = ev_push(p, c->s, y.ev, RVG_EV_FIRE, pr, c->word, c->en, fs);
+          lexed = 1;
+          break;
+        }
+      }
+      if (!ne) return -1;
+      y.ev = ne;
+    }
+    if (y.ev->tlen > p->furthest->tlen) p->furthest = y.ev;
+    if (lexed) {
+      trace_line(p, "lex", q->name, c->s->word[c->word], y.vec, y.ev);
+      if (c->word + 1 == c->s->n) {
+        c->reached_end = 1;
+        if (rvg_vec_match(y.vec, g->prod[g->initfinal].cond, nw)) {
+          p->path = y.ev;
+          c->status = RVG_OK;
+          return 0;
+        }
+        continue;
+      }
+      rvg_vec_change(y.vec, q->change, nw);
+      if (qset_add(p, c->next, &y) < 0) return -1;
+      continue;
+    }
+    rvg_vec_change(y.vec, q->change, nw);
+    const rvg_event *ne = ev_push(p, c->s, y.ev, RVG_EV_FIRE, pr, -1, -1, y.ev->fsem);
+    if (!ne) return -1;
+    y.ev = ne;
+    if (y.ev->tlen > p->furthest->tlen) p->furthest = y.ev;
+    trace_line(p, "fire", q->name, NULL, y.vec, y.ev);
+    /* merge states already explored for this word and entry: the same
+    ** CSSR and memory with the same productions left behave the same */
+    y.left = l2;
+    y.nleft = e->nprod;
+    int added = qset_add(p, &c->seen, &y);
+    y.left = NULL;
+    y.nleft = 0;
+    if (added < 0) return -1;
+    if (added == 0) continue;
+    if (explore(c, &y, l2, nleft - 1) < 0) return -1;
+  }
+  return 0;
+}
+
+static int run_queue(rvg_parser *p, const rvg_sentence *s)
+{
+  int nw = p->g->nw;
+  qset cur = { 0 }, nxt = { 0 };
+  qpath x;
+  x.vec = vdup(p, p->g->init, nw);
+  x.stm = vdup(p, p->g->init, nw);
+  if (!x.vec || !x.stm) return RVG_NOMEM;
+  rvg_vec_clear(x.stm, nw);
+  x.ev = &start_event;
+  x.left = NULL;
+  x.nleft = 0;
+  p->furthest = &start_event;
+  if (qset_add(p, &cur, &x) < 0) return RVG_NOMEM;
+  int reached_end = 0;
+  for (int w = 0; w < s->n; w++) {
+    if (s->lk[w].n == 0) { p->unknown = w; return RVG_UNKNOWN; }
+    memset(&nxt, 0, sizeof nxt);
+    qctx c;
+    memset(&c, 0, sizeof c);
+    c.p = p;
+    c.s = s;
+    c.word = w;
+    c.next = &nxt;
+    c.status = RVG_FAIL;
+    for (int i = 0; i < cur.n && c.status != RVG_OK; i++) {
+      for (int k = 0; k < s->lk[w].n && c.status != RVG_OK; k++) {
+        c.en = s->lk[w].idx[k];
+        const rvg_entry *e = &p->x->e[c.en];
+        unsigned char *left = arena_alloc(p->arena, (size_t)e->nprod + 1);
+        if (!left) return RVG_NOMEM;
+        memset(left, 1, (size_t)e->nprod);
+        memset(&c.seen, 0, sizeof c.seen);
+        if (explore(&c, &cur.v[i], left, e->nprod) < 0) return RVG_NOMEM;
+        if (p->exhausted) return RVG_FAIL;
+      }
+    }
+    if (c.reached_end) reached_end = 1;
+    if (c.status == RVG_OK) return RVG_OK;
+    if (p->trace) fprintf(p->trace, "  queue for word %d: %d CSSR copies\n", w + 1, nxt.n);
+    if (nxt.n == 0) break;
+    cur = nxt;
+  }
+  return reached_end ? RVG_ENDFAIL : RVG_FAIL;
+}
+
+int rvg_parse_run(rvg_parser *p, const rvg_sentence *s)
+{
+  arena_reset(p->arena);
+  p->path = NULL;
+  p->furthest = &start_event;
+  p->unknown = -1;
+  p->steps = 0;
+  p->exhausted = 0;
+  if (s->n == 0) { p->status = RVG_FAIL; p->mem = 0; return p->status; }
+  p->status = p->strategy == RVG_QUEUE ? run_queue(p, s) : run_backtrack(p, s);
+  p->mem = p->arena->total;
+  return p->status;
+}

@@ -1,0 +1,92 @@
+/*
+** parse.h -- the RVG parser: CSSR, CPSR, two strategies.
+*/
+#ifndef rvg_parse_h
+#define rvg_parse_h
+
+#include <stdio.h>
+#include "lex.h"
+
+/* A tokenized sentence with its lexicon lookups. */
+typedef struct rvg_sentence {
+  int n;                             /* number of tokens */
+  char **word;                       /* tokens, lower-cased */
+  rvg_lookup *lk;                    /* lookup of each token */
+  char *buf;                         /* storage for the words */
+} rvg_sentence;
+
+/* Split a line the reference's way (lower-case, a space before the first
+** '.' and the first '?', split on blanks), or, for extended lexicons, the
+** robot way (punctuation split off, coordinates and multiword spellings
+** joined, a final '.' supplied).  Returns 0, or -1 when out of memory. */
+int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line);
+void rvg_sentence_free(rvg_sentence *s);
+
+enum rvg_ev_kind {
+  RVG_EV_START,                      /* the empty trace */
+  RVG_EV_FIRE,                       /* a production fired (maybe lexing) */
+  RVG_EV_STORE,                      /* storeRel ran */
+  RVG_EV_RESTORE,                    /* restoreRel ran */
+  RVG_EV_OPEN                        /* a CPSR frame was opened */
+};
+
+/* One step of a parse path.  Paths share their prefixes, so a CSSR copy
+** in the queue or a boundary register costs one pointer for its trace
+** and CPSR. */
+typedef struct rvg_event {
+  const struct rvg_event *prev;      /* the step before, or NULL */
+  int kind;                          /* enum rvg_ev_kind */
+  int prod;                          /* production (FIRE) or role (OPEN) */
+  int word;                          /* token lexed (FIRE), or -1 */
+  int entry;                         /* lexicon entry used, or -1 */
+  size_t tlen;                       /* trace length up to here */
+  const rvg_word *fsem;              /* current frame's semantics or NULL */
+} rvg_event;
+
+enum rvg_status {
+  RVG_OK,                            /* parse succeeds */
+  RVG_FAIL,                          /* Parse fails at */
+  RVG_UNKNOWN,                       /* WORD is not in lexicon */
+  RVG_ENDFAIL,                       /* end reached, final state unmatched */
+  RVG_NOMEM                          /* out of memory */
+};
+
+enum rvg_strategy {
+  RVG_BACKTRACK,                     /* the reference's boundary registers */
+  RVG_QUEUE                          /* the thesis's queue of CSSR copies */
+};
+
+typedef struct rvg_arena rvg_arena;
+
+typedef struct rvg_parser {
+  const rvg_grammar *g;              /* grammar */
+  const rvg_lexicon *x;              /* lexicon */
+  int strategy;                      /* enum rvg_strategy */
+  long budget;                       /* most production tests per sentence */
+  FILE *trace;                       /* --trace output, or NULL */
+  rvg_arena *arena;                  /* per-sentence memory */
+  /* results of the last rvg_parse_run */
+  int status;                        /* enum rvg_status */
+  const rvg_event *path;             /* accepted path (RVG_OK) */
+  const rvg_event *furthest;         /* longest trace reached */
+  int unknown;                       /* token not in lexicon */
+  long steps;                        /* production tests made */
+  size_t mem;                        /* bytes of parse memory used */
+  int exhausted;                     /* budget ran out */
+} rvg_parser;
+
+int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
+                   int strategy);
+void rvg_parse_free(rvg_parser *p);
+/* Parse one sentence; returns p->status. */
+int rvg_parse_run(rvg_parser *p, const rvg_sentence *s);
+/* Render a path's trace into buf (reference format, no trailing space). */
+size_t rvg_parse_trace(const rvg_parser *p, const rvg_sentence *s,
+                       const rvg_event *ev, char *buf, size_t size);
+/* The result line the reference prints, into buf. */
+void rvg_parse_result(const rvg_parser *p, const rvg_sentence *s, char *buf,
+                      size_t size);
+/* Steps of a path in order; returns the count (caller frees *out). */
+int rvg_parse_steps(const rvg_event *ev, const rvg_event ***out);
+
+#endif
