@@ -25,7 +25,10 @@ int micc_compile(const char *src, size_t len, micc_result *r)
   micc_code_init(&code);
   (void)micc_parse(src, len, &prog, &r->diags);
   (void)micc_codegen(&prog, &code, &r->diags);
-  if (code.n == 0 && r->diags.total == 0)
+  if (micc_diag_full(&r->diags))
+    micc_diag_add(&r->diags, MICC_PROGRAM, 0, 0,
+                  "too many errors: compilation stopped after %d", MICC_DIAG_MAX);
+  else if (code.n == 0 && r->diags.total == 0)
     micc_diag_add(&r->diags, MICC_PROGRAM, 0, 0,
                   "no program steps: the file holds no MOVE, OPEN or GRIP");
   r->nsteps = code.n;

@@ -19,7 +19,7 @@ void micc_diag_add(micc_diags *ds, micc_kind kind, int line, int col,
 {
   va_list ap;
   ds->total++;
-  if (ds->n >= MICC_DIAG_MAX)
+  if (ds->n > MICC_DIAG_MAX || (ds->n == MICC_DIAG_MAX && line != 0))
     return;
   ds->d[ds->n].kind = kind;
   ds->d[ds->n].line = line;

@@ -6,7 +6,8 @@
 ** FILE:LINE:COL: KIND error: MESSAGE, and in the listing under the line
 ** it belongs to.  Errors are stored, not printed, to keep the compiler
 ** itself free of I/O.  The list is capped; past the cap only the count
-** grows and the compile stops early (micc_diag_full).
+** grows and the compile stops early (micc_diag_full); one slot beyond
+** the cap is kept for the note saying so.
 */
 #ifndef micc_diag_h
 #define micc_diag_h
@@ -30,7 +31,7 @@ typedef struct micc_diag1 {
 } micc_diag1;
 
 typedef struct micc_diags {
-  micc_diag1 d[MICC_DIAG_MAX];  /* the first MICC_DIAG_MAX errors, in order */
+  micc_diag1 d[MICC_DIAG_MAX + 1]; /* first errors in order, + a closing note */
   int n;                        /* errors stored */
   int total;                    /* errors reported, stored or not */
 } micc_diags;

@@ -45,7 +45,7 @@ static void sort_errors(const micc_diags *ds, int *order)
 void micc_listing(const char *src, size_t len, const micc_code *code,
                   const micc_diags *ds, micc_buf *out)
 {
-  int order[MICC_DIAG_MAX];
+  int order[MICC_DIAG_MAX + 1];
   size_t pos = 0, step = 0;
   int line = 0, k = 0;
   sort_errors(ds, order);

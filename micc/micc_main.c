@@ -30,7 +30,7 @@ typedef struct micc_opts {
   int verbose;            /* -v: a summary line on success */
 } micc_opts;
 
-static const char *progname = "micc";
+static const char *const progname = "micc";   /* in every message */
 
 static void usage(FILE *f)
 {
@@ -231,10 +231,6 @@ int main(int argc, char **argv)
   char *src, *lst = NULL, *opc = NULL;
   size_t len;
   int st;
-  if (argc > 0 && argv[0] && argv[0][0]) {
-    const char *slash = strrchr(argv[0], '/');
-    progname = slash ? slash + 1 : argv[0];
-  }
   if ((st = parse_options(argc, argv, &o)) >= 0)
     return st;
   if ((src = read_file(o.input, &len)) == NULL)

@@ -280,6 +280,16 @@ static int st_point(parser *ps)
   int end_line;
   const micc_point *old;
   next(ps);
+  if (ps->t.kind >= TK_MOVE && ps->t.kind <= TK_POINT) {
+    /* a keyword: say so, and step over it so it starts no statement */
+    char d[64];
+    micc_tok_describe(&ps->t, d, sizeof d);
+    micc_diag_add(ps->diags, MICC_SYNTAX, ps->t.line, ps->t.col,
+                  "%s is a keyword and cannot name a point", d);
+    ps->errors++;
+    next(ps);
+    return 0;
+  }
   if (ps->t.kind != TK_IDENT)
     return expected(ps, "a point name after POINT");
   name = ps->t;
