@@ -59,9 +59,14 @@ test: micc micc-san
 	  sh ../tests/micc/run.sh ./micc-san || st=1; \
 	exit $$st
 
-bench: micc_bench
+bench: micc_bench micc
 	$(MAKE) -C $(CALC) kin-bench
-	./micc_bench
+	./micc_bench bench-large.mic
+	@n=$$(wc -l < bench-large.mic); t0=$$(date +%s.%N); \
+	./micc -l bench-large.lst -o bench-large.opc bench-large.mic || exit 1; \
+	t1=$$(date +%s.%N); \
+	echo "$$n $$t0 $$t1" | awk '{ printf "micc bench: binary, files included: %d lines in %.3f s = %.0f lines/s\n", $$1, $$3 - $$2, $$1 / ($$3 - $$2) }'
+	@rm -f bench-large.mic bench-large.lst bench-large.opc
 
 fuzz: micc_fuzz
 	mkdir -p fuzz-corpus
