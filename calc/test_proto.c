@@ -392,7 +392,7 @@ static void open_errors(void **state)
   assert_string_equal(tm_link_kind_for("sp:/dev/ttyS0"), "sp");
   assert_string_equal(tm_link_kind_for("tty:/dev/ttyS0"), "tty");
   assert_string_equal(tm_link_kind_for("/dev/pts/0"), "tty");
-  assert_string_equal(tm_link_kind_for("/dev/ttyUSB77"), "sp");   /* missing: sp reports */
+  assert_string_equal(tm_link_kind_for("/dev/ttyUSB77"), "tty");  /* missing: "No such file" */
 }
 
 int main(void)

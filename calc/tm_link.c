@@ -26,7 +26,7 @@ static int is_sysfs_serial(const char *path)
   char real[PATH_MAX], sys[PATH_MAX + 64];
   const char *base;
   if (has_prefix(path, "/dev/pts/")) return 0;
-  if (realpath(path, real) == NULL) return 1;   /* let sp report the error */
+  if (realpath(path, real) == NULL) return 0;   /* termios says "No such file" */
   if (has_prefix(real, "/dev/pts/") || strcmp(real, "/dev/ptmx") == 0) return 0;
   base = strrchr(real, '/');
   base = base ? base + 1 : real;

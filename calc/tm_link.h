@@ -7,9 +7,10 @@
 **   fake:NAME        in-memory fake for unit tests (tm_link_fake.h)
 **   tty:PATH         POSIX termios on any tty, pseudo-terminals included
 **   sp:PATH          libserialport, forced
-**   PATH             termios when PATH resolves to a pseudo-terminal or to a
-**                    tty without a /sys/class/tty/NAME/device entry (which
-**                    libserialport refuses), otherwise libserialport
+**   PATH             libserialport when PATH resolves to a tty with a
+**                    /sys/class/tty/NAME/device entry (a real UART or USB
+**                    adapter), otherwise termios (ptys, which libserialport
+**                    refuses, and missing paths, for a plain error message)
 **
 ** libserialport is the library for real hardware, but it cannot open a pty
 ** on Linux (it wants a sysfs device and TIOCMGET), so tmsim needs termios.

@@ -31,6 +31,8 @@ typedef struct fake_impl {
   size_t max_read;             /* cap on bytes per read, 0 = none */
   int last_timeout;            /* timeout_ms of the last read */
   int max_timeout;             /* the longest timeout_ms asked for */
+  tm_link_fake_responder respond; /* sees every write, or NULL */
+  void *respond_ctx;           /* its context */
 } fake_impl;
 
 static fake_impl *impl_of(const tm_link *l)
@@ -102,6 +104,21 @@ int tm_link_fake_pending(const tm_link *l)
   return n;
 }
 
+static void (*open_hook)(tm_link *l, void *ctx);  /* tm_link_fake_on_open */
+static void *open_ctx;
+
+void tm_link_fake_respond(tm_link *l, tm_link_fake_responder fn, void *ctx)
+{
+  impl_of(l)->respond = fn;
+  impl_of(l)->respond_ctx = ctx;
+}
+
+void tm_link_fake_on_open(void (*hook)(tm_link *l, void *ctx), void *ctx)
+{
+  open_hook = hook;
+  open_ctx = ctx;
+}
+
 static void pop(fake_impl *f)
 {
   fake_event *e = f->head;
@@ -128,6 +145,7 @@ static int fake_write(tm_link *l, const char *buf, size_t n, int timeout_ms)
   s[f->nsent] = '\0';
   f->sent = s;
   f->writes++;
+  if (f->respond) f->respond(l, buf, n, f->respond_ctx);
   return (int)n;
 }
 
@@ -177,6 +195,8 @@ tm_link *tm_link_fake_open(const char *name, char *err, size_t errlen)
   if (l == NULL) {
     snprintf(err, errlen, "fake:%s: out of memory", name);
     free(f);
+  } else if (open_hook) {
+    open_hook(l, open_ctx);
   }
   return l;
 }

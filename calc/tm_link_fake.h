@@ -26,6 +26,14 @@ void tm_link_fake_fail_write(tm_link *l, int nth_write);
 /* At most N bytes per read (short reads); 0 = no limit. */
 void tm_link_fake_max_read(tm_link *l, size_t n);
 
+/* A responder sees every write and may queue replies (after write N =
+** tm_link_fake_writes(l): readable at once).  tm_link_fake_on_open makes
+** every fake opened from now on call HOOK, so a test can give a responder
+** to links that code under test opens itself (calc_connect). */
+typedef void (*tm_link_fake_responder)(tm_link *l, const char *buf, size_t n, void *ctx);
+void tm_link_fake_respond(tm_link *l, tm_link_fake_responder fn, void *ctx);
+void tm_link_fake_on_open(void (*hook)(tm_link *l, void *ctx), void *ctx);
+
 const char *tm_link_fake_sent(const tm_link *l);   /* everything written */
 int tm_link_fake_writes(const tm_link *l);         /* number of writes */
 int tm_link_fake_last_timeout(const tm_link *l);   /* ms of the last read */

@@ -1,0 +1,143 @@
+/*
+** calc_main.c: the calc command line, CALC by hand.
+**
+**   calc ik X Y Z PITCH ROLL GRIP        counts relative to home
+**   calc fk J1 J2 J3 J4 J5 J6            pose of counts
+**   calc [--port PORT] read              the arm's registers and pose
+**   calc [--port PORT] [--speed S] move X Y Z PITCH ROLL GRIP
+**   calc [--port PORT] close             @CLOSE on the object
+**   calc [--port PORT] reset             @RESET: here is home now
+**
+** PORT defaults to $TEACHMOVER_PORT; S (0..15, the planner's scale)
+** defaults to 14.  Exit status: 0 done, 1 the arm or the kinematics said
+** no (rejected, stopped, lost), 2 usage.  Every answer is one line, so a
+** script can read it.
+*/
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "calc_core.h"
+
+static int usage(void)
+{
+  fprintf(stderr,
+          "usage: calc ik X Y Z PITCH ROLL GRIP\n"
+          "       calc fk J1 J2 J3 J4 J5 J6\n"
+          "       calc [--port PORT] read | close | reset\n"
+          "       calc [--port PORT] [--speed 0..15] move X Y Z PITCH ROLL GRIP\n"
+          "PORT defaults to $TEACHMOVER_PORT.\n");
+  return 2;
+}
+
+static int get_doubles(char **argv, int n, double *v)
+{
+  for (int i = 0; i < n; i++) {
+    char *end;
+    v[i] = strtod(argv[i], &end);
+    if (end == argv[i] || *end) return -1;
+  }
+  return 0;
+}
+
+static int get_pose(char **argv, tm_pose *p)
+{
+  double v[6];
+  if (get_doubles(argv, 6, v) < 0) return -1;
+  *p = (tm_pose){ v[0], v[1], v[2], v[3], v[4], v[5] };
+  return 0;
+}
+
+static void print_pose(const char *tag, const calc_result *r)
+{
+  printf("%s %d %d %d %d %d %d pose %.4f %.4f %.4f %.4f %.4f %.4f\n", tag,
+         r->reg[0], r->reg[1], r->reg[2], r->reg[3], r->reg[4], r->reg[5],
+         r->actual.x, r->actual.y, r->actual.z, r->actual.pitch, r->actual.roll,
+         r->actual.grip);
+}
+
+static int report(const calc_result *r)
+{
+  switch (r->outcome) {
+  case CALC_OK: print_pose("ok", r); return 0;
+  case CALC_REJECTED: printf("rejected: %s\n", r->reason); return 1;
+  case CALC_STOPPED:
+    print_pose("stopped", r);
+    fprintf(stderr, "calc: %s\n", r->reason);
+    return 1;
+  case CALC_LOST: printf("lost: %s\n", r->reason); return 1;
+  }
+  return 1;
+}
+
+int main(int argc, char **argv)
+{
+  const char *port = getenv("TEACHMOVER_PORT");
+  int speed = 14, i = 1, rc;
+  char err[TM_LINK_ERRLEN];
+  calc_result r;
+  calc *c;
+
+  for (; i < argc && strncmp(argv[i], "--", 2) == 0; i += 2) {
+    if (i + 1 >= argc) return usage();
+    if (strcmp(argv[i], "--port") == 0) port = argv[i + 1];
+    else if (strcmp(argv[i], "--speed") == 0) speed = atoi(argv[i + 1]);
+    else return usage();
+  }
+  if (i >= argc) return usage();
+  const char *cmd = argv[i++];
+  int nargs = argc - i;
+
+  if (strcmp(cmd, "ik") == 0) {
+    tm_pose p;
+    int32_t k[TM_NMOTORS];
+    const char *why;
+    if (nargs != 6 || get_pose(argv + i, &p) < 0) return usage();
+    if (calc_ik(&p, k, &why) < 0) { printf("rejected: %s\n", why); return 1; }
+    printf("%d %d %d %d %d %d\n", k[0], k[1], k[2], k[3], k[4], k[5]);
+    return 0;
+  }
+  if (strcmp(cmd, "fk") == 0) {
+    double v[6];
+    int32_t k[TM_NMOTORS];
+    tm_pose p;
+    if (nargs != 6 || get_doubles(argv + i, 6, v) < 0) return usage();
+    for (int m = 0; m < TM_NMOTORS; m++) k[m] = (int32_t)v[m];
+    calc_fk(k, &p);
+    printf("%.4f %.4f %.4f %.4f %.4f %.4f\n", p.x, p.y, p.z, p.pitch, p.roll, p.grip);
+    return 0;
+  }
+  if (strcmp(cmd, "read") && strcmp(cmd, "move") && strcmp(cmd, "reset") &&
+      strcmp(cmd, "close"))
+    return usage();
+  if (strcmp(cmd, "move") == 0 ? nargs != 6 : nargs != 0) return usage();
+  if (port == NULL || *port == '\0') {
+    fprintf(stderr, "calc: no port: give --port PORT or set TEACHMOVER_PORT\n");
+    return 2;
+  }
+  if (strcmp(cmd, "move") == 0) {            /* range check before connecting */
+    tm_pose p;
+    const char *why;
+    if (get_pose(argv + i, &p) < 0) return usage();
+    if ((why = calc_check(&p)) != NULL) { printf("rejected: %s\n", why); return 1; }
+  }
+  if ((c = calc_connect(port, err, sizeof err)) == NULL) {
+    printf("lost: %s\n", err);
+    return 1;
+  }
+  if (strcmp(cmd, "read") == 0) {
+    rc = calc_read(c, &r) < 0 ? (printf("lost: %s\n", r.reason), 1) : report(&r);
+  } else if (strcmp(cmd, "reset") == 0) {
+    rc = calc_reset(c, &r) < 0 ? (printf("lost: %s\n", r.reason), 1) : report(&r);
+  } else if (strcmp(cmd, "close") == 0) {
+    calc_close_grip(c, &r);
+    rc = report(&r);
+  } else {
+    tm_pose p;
+    get_pose(argv + i, &p);
+    calc_move(c, &p, speed, &r);
+    rc = report(&r);
+  }
+  calc_disconnect(c);
+  return rc;
+}

@@ -1,0 +1,192 @@
+:- module(robot,
+          [ robot_available/0,            %
+            robot_check/2,                % +Point, -Verdict
+            robot_connect/1,              % +Port
+            robot_disconnect/0,           %
+            robot_connected/0,            %
+            robot_move/4,                 % +From, +To, +Speed, -Outcome
+            robot_read/1                  % -Point
+          ]).
+:- autoload(library(error), [must_be/2, type_error/2]).
+:- autoload(library(shlib), [load_foreign_library/1]).
+:- autoload(library(lists), [member/2]).
+
+/** <module> CALC: the planner's link to the TeachMover
+
+The thesis's CALC (§3.2.1) takes the planner's current and next arm point,
+range-checks the next one, converts it to motor steps, sends them to the
+TeachMover and waits for the handshake; after an emergency stop it reads
+back where the arm really is.  This module is that interface; the work is
+done in C by calc/calc.so (calc_core.c, tm_proto.c, tm_kin.c), loaded
+with load_foreign_library/1 on first use.
+
+Points are p(X,Y,Z,Pitch,Roll,Grip): inches, degrees, inches.  Speeds
+are the planner's speed/1 scale, 0..15, sent as the @STEP speed byte
+16*Speed (15 -> 240, the fastest; Appendix E's 221 lies between 13 and 14).
+
+Every move, opening and gripping included (the planner turns them into
+moves of the grip coordinate), is one `@STEP`: the absolute motor counts
+of the target point, from the same kinematics micc uses for @QWRITE,
+minus the arm's registers, so no rounding drift accumulates.  @CLOSE is
+not used for gripping because it leaves the fingers wherever the object
+stops them, while the planner's world model holds the grip width it
+planned; the thesis's planner also "only issues STEP commands".
+
+calc.so is searched for as $CALC_SO, then ../calc/calc.so beside this
+file's directory (the source tree), then ../../../lib/rvg/calc.so (the
+installed layout, `make install`), then foreign(calc) on the library
+path.
+*/
+
+:- dynamic calc_state/1.                  % loaded | absent
+
+%!  robot_available is semidet.
+%
+%   True when calc.so loads, so that kinematic checks can run even with
+%   no arm attached.  The outcome is remembered.
+robot_available :-
+    (   calc_state(S)
+    ->  S == loaded
+    ;   calc_candidate(Lib),
+        catch(load_foreign_library(Lib), _, fail)
+    ->  assertz(calc_state(loaded))
+    ;   assertz(calc_state(absent)),
+        fail
+    ).
+
+calc_candidate(Lib) :-
+    getenv('CALC_SO', Lib0),
+    atom_string(Lib, Lib0).
+calc_candidate(Lib) :-
+    source_file(robot:robot_available, File),
+    file_directory_name(File, Dir),
+    member(Rel, ['../calc/calc.so', '../../../lib/rvg/calc.so']),
+    directory_file_path(Dir, Rel, Lib0),
+    absolute_file_name(Lib0, Lib),
+    exists_file(Lib).
+calc_candidate(foreign(calc)).
+
+must_have_calc :-
+    (   robot_available
+    ->  true
+    ;   throw(error(robot('CALC is not available (build calc/calc.so with make)'), _))
+    ).
+
+%!  robot_check(+Point, -Verdict) is det.
+%
+%   Pure kinematics, no port: Verdict is `ok` or rejected(Reason), Reason
+%   an atom naming the limit broken, such as 'beyond reach'.
+%
+%   @error type_error(p/6 point, Point)
+%   @error robot(Message) if calc.so is not available
+robot_check(Point, Verdict) :-
+    must_be_point(Point),
+    must_have_calc,
+    calc_check(Point, Verdict).
+
+%!  robot_connect(+Port) is det.
+%
+%   Opens Port (a tmsim pty path or its --link, /dev/ttyUSB0, ...) and
+%   synchronises by reading the arm's registers with @READ; robot_read/1
+%   then says where the arm is.  Closes any earlier connection first, and
+%   clears a lost position.
+%
+%   @error robot(Message) when the port cannot be opened or nothing answers
+robot_connect(Port) :-
+    must_be(atomic, Port),
+    must_have_calc,
+    calc_connect(Port, Result),
+    (   Result == ok
+    ->  true
+    ;   Result = error(Msg),
+        throw(error(robot(Msg), context(robot_connect/1, Port)))
+    ).
+
+%!  robot_disconnect is det.
+%
+%   Closes the port, if one is open.
+robot_disconnect :-
+    (   robot_available -> calc_disconnect ; true ).
+
+%!  robot_connected is semidet.
+%
+%   True while a port is open.
+robot_connected :-
+    robot_available,
+    calc_connected.
+
+%!  robot_move(+From, +To, +Speed, -Outcome) is det.
+%
+%   Moves the arm to To with one @STEP at Speed (0..15).  To is checked
+%   with the kinematics first; From is the planner's idea of where the arm
+%   is and is only validated: the move is computed from the arm's own
+%   registers, which are the truth.  Outcome is one of
+%
+%     - ok
+%     - rejected(Reason): the kinematics refused To; nothing was sent
+%     - stopped(Actual): the STOP key (reply 2), a refused or cut-short
+%       move (reply 0), or no/garbled reply; Actual is the point of the
+%       registers read back with @READ
+%     - lost(Reason): the position could not be read back (timeout,
+%       unplugged cable, garbage); motion is refused until robot_connect/1
+%
+%   @error type_error(p/6 point, From/To)
+%   @error type_error(between(0,15), Speed)
+robot_move(From, To, Speed, Outcome) :-
+    must_be_point(From),
+    must_be_point(To),
+    must_be(between(0, 15), Speed),
+    must_have_calc,
+    calc_move(To, Speed, Outcome).
+
+%!  robot_read(-Point) is det.
+%
+%   Point is where the arm is: the forward kinematics of its registers.
+%
+%   @error robot(Message) when not connected or the arm does not answer
+robot_read(Point) :-
+    must_have_calc,
+    calc_read(Result, _Counts),
+    (   Result = error(Msg)
+    ->  throw(error(robot(Msg), context(robot_read/1, _)))
+    ;   Point = Result
+    ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Not exported: for the calc tests and for use by hand.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  robot_counts(-Counts) is det.
+%
+%   The arm's six motor registers, as @READ returns them.
+robot_counts(Counts) :-
+    must_have_calc,
+    calc_read(Result, Counts),
+    (   Result = error(Msg) -> throw(error(robot(Msg), _)) ; true ).
+
+%!  robot_ik(+Point, -Counts) is det.
+%
+%   Counts are the absolute motor counts of Point, or rejected(Reason).
+robot_ik(Point, Counts) :-
+    must_be_point(Point),
+    must_have_calc,
+    calc_ik(Point, Counts).
+
+%!  robot_close(-Outcome) is det.
+%
+%   @CLOSE: close the gripper on whatever is between the fingers.
+robot_close(Outcome) :-
+    must_have_calc,
+    calc_close(Outcome).
+
+:- multifile prolog:error_message//1.
+
+prolog:error_message(robot(Msg)) -->
+    [ 'TeachMover: ~w'-[Msg] ].
+
+must_be_point(P) :-
+    (   compound(P), P = p(X,Y,Z,Pi,R,G),
+        forall(member(V, [X,Y,Z,Pi,R,G]), number(V))
+    ->  true
+    ;   type_error('p/6 point', P)
+    ).
