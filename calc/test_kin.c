@@ -114,7 +114,7 @@ static int words_of(const tm_consts *k, const tm_pose *p, int w[TM_STEP_WORDS])
   return 1;
 }
 
-static int count_appendix_e(const tm_consts *k)
+static int count_words(const tm_consts *k, int verbose)
 {
   int n, i, ok = 0;
   for (n = 0; n < 42; n++) {
@@ -123,12 +123,24 @@ static int count_appendix_e(const tm_consts *k)
     for (i = 0; i < TM_STEP_WORDS; i++) {
       if (w[i] == appendix_e[n][i])
         ok++;
-      else
+      else if (verbose)
         fprintf(stderr, "variant %s step %d word %d: %d, thesis %d\n",
                 k->name, n, i, w[i], appendix_e[n][i]);
     }
   }
   return ok;
+}
+
+static int count_appendix_e(const tm_consts *k)
+{
+  int ok = count_words(k, 1);
+  printf("variant %s: %d/294 Appendix E words\n", k->name, ok);
+  return ok;
+}
+
+static int count_appendix_e_quiet(const tm_consts *k)
+{
+  return count_words(k, 0);
 }
 
 START_TEST(t_appendix_e_b)
@@ -246,6 +258,7 @@ typedef struct rt_stats {
   int within;           /* of those, position error <= 0.01 in */
   int within_m90;       /* the same for pitch -90 (all of MIC's poses) */
   int reachable_m90;    /* reachable poses with pitch -90 */
+  double bound_max;     /* largest rounding bound seen, inches */
   double worst;         /* largest per-axis position error, inches */
 } rt_stats;
 
@@ -265,6 +278,7 @@ static void round_trip(const tm_consts *k, rt_stats *st)
   static const double rolls[] = { -180, 0, 45, 270 };
   static const double grips[] = { 0, 1.37, 3 };
   int ip, ir, ig, m;
+  st->bound_max = 0;
   st->reachable = st->within = st->within_m90 = st->reachable_m90 = 0;
   st->worst = 0;
   for (x = 0; x <= 18; x += 1.0)
@@ -292,7 +306,7 @@ static void round_trip(const tm_consts *k, rt_stats *st)
                 raw[m] += 1.0;
                 (void)tm_fk_raw_with(k, raw, &d);
                 raw[m] -= 1.0;
-                bound += 1.5 * axis_err(&q, &d);
+                bound += (k->nearest ? 0.5 : 1.5) * axis_err(&q, &d);
               }
               RT_REQUIRE(tm_fk_solve_with(k, &s, &q) == TM_OK, "FK failed");
               e = axis_err(&p, &q);
@@ -303,6 +317,8 @@ static void round_trip(const tm_consts *k, rt_stats *st)
                          "(%g,%g,%g,%g,%g,%g): pitch or grip off", x, y, z,
                          p.pitch, p.roll, p.grip);
               /* 3: statistics */
+              if (bound > st->bound_max)
+                st->bound_max = bound;
               if (e > st->worst)
                 st->worst = e;
               if (e <= 0.01)
@@ -315,16 +331,17 @@ static void round_trip(const tm_consts *k, rt_stats *st)
             }
 }
 
-static void round_trip_report(const tm_consts *k)
+static rt_stats round_trip_report(const tm_consts *k)
 {
   rt_stats st;
   round_trip(k, &st);
-  printf("round trip %s: %d reachable grid poses, worst %.4f in, "
-         "%.1f%% within 0.01 in (pitch -90: %.1f%% of %d)\n", k->name,
-         st.reachable, st.worst, 100.0 * st.within / st.reachable,
+  printf("round trip %s: %d reachable grid poses, worst %.4f in (rounding bound "
+         "%.4f), %.1f%% within 0.01 in (pitch -90: %.1f%% of %d)\n", k->name,
+         st.reachable, st.worst, st.bound_max, 100.0 * st.within / st.reachable,
          100.0 * st.within_m90 / st.reachable_m90, st.reachable_m90);
   ck_assert_int_gt(st.reachable, 100000);
   ck_assert_double_le(st.worst, 0.05);
+  return st;
 }
 
 START_TEST(t_round_trip_b)
@@ -336,6 +353,56 @@ END_TEST
 START_TEST(t_round_trip_a)
 {
   round_trip_report(&tm_variant_a);
+}
+END_TEST
+
+/* With the raw counts rounded to nearest, 0.01 in holds at every pose. */
+START_TEST(t_round_trip_nearest)
+{
+  rt_stats st = round_trip_report(&tm_variant_b_nearest);
+  ck_assert_int_eq(st.within, st.reachable);
+  ck_assert_double_le(st.worst, 0.01);
+}
+END_TEST
+
+/* Nearest rounding puts home at zero, and is not Appendix E. */
+START_TEST(t_nearest_home)
+{
+  tm_steps s;
+  int m;
+  ck_assert_int_eq(tm_ik_solve_with(&tm_variant_b_nearest, &tm_home, &s), TM_OK);
+  for (m = 0; m < 6; m++)
+    ck_assert_int_eq(s.j[m], 0);
+  m = count_appendix_e_quiet(&tm_variant_b_nearest);
+  printf("variant B-nearest: %d/294 Appendix E words (not the thesis's rule)\n", m);
+  ck_assert_int_lt(m, 294);
+}
+END_TEST
+
+/* Why B is the default: no raw count of the 42 thesis steps lies within
+** 0.07 count of a rounding boundary; under A one lies 0.005 away. */
+static double boundary_margin(const tm_consts *k)
+{
+  double m = 1;
+  int n, i;
+  for (n = 0; n < 42; n++) {
+    double raw[TM_NMOTORS];
+    ck_assert_int_eq(tm_ik_raw_with(k, &appendix_c[n], raw), TM_OK);
+    raw[5] = k->c[5] * appendix_c[n].grip;   /* the gripper's own term */
+    for (i = 0; i < TM_NMOTORS; i++) {
+      double x = raw[i] + 0.5;
+      m = fmin(m, fabs(x - round(x)));
+    }
+  }
+  return m;
+}
+
+START_TEST(t_margins)
+{
+  double a = boundary_margin(&tm_variant_a), b = boundary_margin(&tm_variant_b);
+  printf("closest raw count to a rounding boundary: A %.4f, B %.4f count\n", a, b);
+  ck_assert_double_gt(b, 0.07);
+  ck_assert_double_lt(a, 0.01);
 }
 END_TEST
 
@@ -467,6 +534,9 @@ static Suite *kin_suite(void)
   tcase_add_test(c, t_asymmetry);
   tcase_add_test(c, t_round_trip_b);
   tcase_add_test(c, t_round_trip_a);
+  tcase_add_test(c, t_round_trip_nearest);
+  tcase_add_test(c, t_nearest_home);
+  tcase_add_test(c, t_margins);
   tcase_add_loop_test(c, t_limits, 0, (int)(sizeof limit_cases / sizeof limit_cases[0]));
   tcase_add_test(c, t_limit_edges);
   tcase_add_test(c, t_null_args);

@@ -27,7 +27,7 @@ const tm_consts tm_variant_a = {
   "A",
   { 1125.0, -1125.0, -661.25, -1536.0 / (2 * PI), -1536.0 / (2 * PI), 370.9 },
   7.625, 7.0, 3.8,
-  { 0, -508, 1162, 384, 384, 1162 }
+  { 0, -508, 1162, 384, 384, 1162 }, 0
 };
 
 /* Variant B: the published elbow constant 4158 half-steps per turn and
@@ -36,7 +36,17 @@ const tm_consts tm_variant_b = {
   "B",
   { 1125.0, -1125.0, -4158.0 / (2 * PI), -1536.0 / (2 * PI), -1536.0 / (2 * PI), 370.9 },
   7.625, 7.0, 3.795,
-  { 0, -507, 1163, 384, 384, 1163 }
+  { 0, -507, 1163, 384, 384, 1163 }, 0
+};
+
+/* Variant B with honest rounding of the raw counts: the home pose is all
+** zeros and every grid point comes back within 0.01 in, but the words
+** differ from Appendix E (docs/kinematics.md section 6). */
+const tm_consts tm_variant_b_nearest = {
+  "B-nearest",
+  { 1125.0, -1125.0, -4158.0 / (2 * PI), -1536.0 / (2 * PI), -1536.0 / (2 * PI), 370.9 },
+  7.625, 7.0, 3.795,
+  { 0, -507, 1163, 384, 384, 1163 }, 1
 };
 
 const tm_pose tm_home = { 5.0, 0.0, 0.0, -90.0, 0.0, 0.0 };
@@ -137,8 +147,9 @@ tm_status tm_ik_solve_with(const tm_consts *k, const tm_pose *p, tm_steps *out)
     return TM_ERR_ARG;
   (void)pose_angles(k, p, &a);   /* cannot fail: the check passed */
   for (i = 0; i < 5; i++)
-    raw[i] = tm_round_raw(k->c[i] * a.t[i]);
-  raw[5] = raw[2] + tm_round_raw(k->c[5] * p->grip);
+    raw[i] = k->nearest ? tm_round_home(k->c[i] * a.t[i]) : tm_round_raw(k->c[i] * a.t[i]);
+  raw[5] = raw[2] + (k->nearest ? tm_round_home(k->c[5] * p->grip)
+                                : tm_round_raw(k->c[5] * p->grip));
   for (i = 0; i < TM_NMOTORS; i++) {
     s.j[i] = raw[i] - k->home[i];
     if (s.j[i] > CMAX || s.j[i] < -CMAX - 1)

@@ -59,10 +59,14 @@ typedef struct tm_consts {
   double l;                /* shoulder-elbow = elbow-wrist, inches */
   double ll;               /* wrist axis to fingertips, inches */
   long home[TM_NMOTORS];   /* raw counts at the home pose (Round half away) */
+  int nearest;             /* 0: raw counts trunc(x+0.5), as Appendix E;
+                              1: half away from zero (more accurate) */
 } tm_consts;
 
 extern const tm_consts tm_variant_a;   /* manual geometry, C3 = -661.25 */
 extern const tm_consts tm_variant_b;   /* C3 = -4158/2pi, H-LL = 3.83; default */
+extern const tm_consts tm_variant_b_nearest;  /* B, raw counts rounded to
+                                                 nearest: not Appendix E */
 
 /* The home pose, (5, 0, 0, -90, 0, 0). */
 extern const tm_pose tm_home;
