@@ -251,7 +251,7 @@ must_exist(O) :-
 location_arg(L0, L) :-
     (   is_list(L0), length(L0, 3), maplist(number, L0)
     ->  L = L0
-    ;   fail_task("~q is not a location [X,Y,Z]", [L0])
+    ;   fail_task("~w is not a location [X,Y,Z]", [L0])
     ).
 
 distinct(A, B) :-
@@ -456,9 +456,7 @@ enforce_clear(L, H) :-
         say("Clearing ~w.", [L]),
         correction("CORRECTION PREDICATE: Clear Space", []),
         cw(W), world_object(W, H, _, Ori, Feat), box_at(Feat, Ori, L, Box),
-        setup_call_cleanup(asserta(reserved(Box)),
-                           clear_space(L, H, 20),
-                           retract(reserved(Box))),
+        with_reserved(Box, clear_space(L, H, 20)),
         restore_gripper(H, L)
     ;   true
     ).
@@ -512,7 +510,7 @@ placement_safe(O, L) :-
     cw(W), world_object(W, O, _, Ori, Feat),
     box_at(Feat, Ori, L, Box),
     world_box_free(W, Box, O),
-    \+ ( reserved(R), boxes_overlap(Box, R) ),
+    \+ ( reserved_box(R), boxes_overlap(Box, R) ),
     \+ simple_problem_at(L).
 
 simple_problem_at([X,Y,Z]) :-
@@ -535,7 +533,7 @@ free_spot(O, [X0,Y0|_], Spot) :-
         Y1 is round((Y0 + Rad*sin(A))*100)/100,
         box_at(Feat, Ori, [X1,Y1,0], Box),
         \+ ( world_object_box(W, N, B), N \== O, footprints_overlap(Box, B) ),
-        \+ ( reserved(R), footprints_overlap(Box, R) ),
+        \+ ( reserved_box(R), footprints_overlap(Box, R) ),
         \+ simple_problem_at([X1,Y1,0])
     ->  Spot = [X1,Y1,0]
     ;   fail_task("no free spot on the table near ~w for ~w", [[X0,Y0], O])
@@ -563,32 +561,60 @@ fetch_(O) :-
 %   one object at a time; the offending object goes to the collide stack,
 %   or NearBy when Object itself stands in the collide stack.
 clear_top_of(O, Keep) :-
+    clear_top_of(O, Keep, 8).
+
+clear_top_of(O, Keep, N) :-
     cw(W), world_on_top_of(W, O, Tops0),
     held(H), exclude([T]>>(T == H ; T == Keep), Tops0, Tops),
     (   Tops = [T|_]
     ->  say("  ~w has ~w on top of it.", [O, T]),
         format(atom(Q), "  Want to clear the top of ~w (y or n)?", [O]),
         setting_value(auto_answer, Mode),
-        (   ask_yes_no(Mode, Q)
+        (   N =< 0
+        ->  fail_task("cannot clear the top of ~w: ~w keeps coming back", [O, T])
+        ;   ask_yes_no(Mode, Q)
         ->  correction("CORRECTION PREDICATE: Clear Top Of ~w", [O]),
-            top_spot(O, T, Spot),
-            fetchFromTo_(T, dest(Spot), auto),
-            clear_top_of(O, Keep)
+            fetchFromTo_(T, top_spot(O, T), auto),
+            N1 is N - 1,
+            clear_top_of(O, Keep, N1)
         ;   fail_task("~w has ~w on top of it and its top was not cleared", [O, T])
         )
     ;   true
     ).
 
+%   The collide stack, unless putting T there "would not help" (§3.2.4):
+%   when the collide stack stands on the object being cleared (Appendix
+%   F), or on space a task keeps free.  Then T goes NearBy the object at
+%   the bottom of the collide stack.
 top_spot(O, T, Spot) :-
     cw(W), collide_stack(C),
-    world_object_box(W, O, Box),
-    (   C = [CX,CY,_],
-        Box = box(X0,X1,Y0,Y1,_,_),
-        CX >= X0, CX =< X1, CY >= Y0, CY =< Y1
-    ->  nearby_spot(W, O, T, S0)
+    (   ( in_footprint_of(W, C, O) ; reserved_box(R), point_in_box_xy(C, R) ),
+        collide_base(W, C, T, Base)
+    ->  nearby_spot(W, Base, T, S0)
     ;   S0 = C
     ),
-    auto_spot(S0, T, Spot).
+    world_landing(W, S0, T, L0),
+    (   on_pile_of(W, L0, O)
+    ->  free_spot(T, S0, Spot)         % it would land on O again
+    ;   auto_spot(S0, T, Spot)
+    ).
+
+%   Landing point L is on top of O, or of something standing on O.
+on_pile_of(W, [X,Y,Z], O) :-
+    world_object_box(W, O, Box),
+    point_in_box_xy([X,Y], Box),
+    Box = box(_,_,_,_,_,Top),
+    Top =< Z + 1.0e-6.
+
+in_footprint_of(W, P, O) :-
+    world_object_box(W, O, Box), point_in_box_xy(P, Box).
+
+point_in_box_xy([X,Y|_], box(X0,X1,Y0,Y1,_,_)) :-
+    X >= X0, X =< X1, Y >= Y0, Y =< Y1.
+
+collide_base(W, C, T, Base) :-
+    findall(Z-N, ( world_object(W, N, [_,_,Z], _, _), N \== T, in_footprint_of(W, C, N) ), Ps),
+    keysort(Ps, [_-Base|_]).
 
 clear_gripper(For) :-
     correction("CORRECTION PREDICATE: Clear Gripper Of Object ~w", [For]),
@@ -607,12 +633,49 @@ fetchFromTo_(A, Dest, Purpose) :-
     dest_point(Dest, L0),
     say("SUB TASK: FETCH FROM TO. Fetching ~w and placing at ~w.", [A, L0]),
     comment("SUB TASK: Fetch ~w TO Location", [A]),
-    fetch_(A),
-    dest_point(Dest, L),
-    placeAt_(L, Purpose).
+    (   Purpose == task
+    ->  with_reserved(column(Dest, A), ( fetch_(A), dest_point(Dest, L), placeAt_(L, Purpose) ))
+    ;   fetch_(A),
+        dest_point(Dest, L),
+        (   same_point(L, L0) -> true
+        ;   say("  ~w is no longer a good place: placing ~w at ~w instead.", [L0, A, L])
+        ),
+        placeAt_(L, Purpose)
+    ).
 
 dest_point(dest(L), L).
 dest_point(on(B), L) :- loc(B, L, _).
+dest_point(top_spot(O, T), L) :- top_spot(O, T, L).
+
+%!  reserved_box(-Box) is nondet.
+%
+%   The space tasks in progress keep free, as it is now: a column follows
+%   the object it stands on.
+reserved_box(Box) :-
+    reserved(R),
+    (   R = column(Dest, A) -> dest_column(Dest, A, Box) ; Box = R ).
+
+
+%!  dest_column(+Dest, +Object, -Box) is det.
+%
+%   The space a task's destination needs kept free while the planner
+%   clears things out of the way: the column above the destination point
+%   (or above the object to put Object on), as wide as either.
+dest_column(Dest, A, box(X0,X1,Y0,Y1,Z,1000)) :-
+    cw(W),
+    world_object(W, A, _, Ori, Feat),
+    (   Dest = on(B)
+    ->  world_object_box(W, B, box(BX0,BX1,BY0,BY1,_,Z)),
+        world_object(W, B, [X,Y,_], _, _),
+        box_at(Feat, Ori, [X,Y,Z], box(AX0,AX1,AY0,AY1,_,_)),
+        X0 is min(AX0,BX0), X1 is max(AX1,BX1), Y0 is min(AY0,BY0), Y1 is max(AY1,BY1)
+    ;   Dest = dest([X,Y,Z]),
+        box_at(Feat, Ori, [X,Y,Z], box(X0,X1,Y0,Y1,_,_))
+    ).
+
+:- meta_predicate with_reserved(+, 0).
+with_reserved(Box, G) :-
+    setup_call_cleanup(asserta(reserved(Box), Ref), G, erase(Ref)).
 
 placeAt_(L, Purpose) :-
     comment("PREDICATE: Place At Location", []),
@@ -658,7 +721,15 @@ twist_(X) :-
         grip_
     ;   fetch_(X)
     ),
-    rotate_(90).
+    twist_angle(D),
+    rotate_(D).
+
+%   A mate is a quarter turn; it turns back the other way when another
+%   +90 would wind the wrist past half a turn, so that repeated tasks
+%   never reach the roll limit (Appendix A's first twist is +90).
+twist_angle(D) :-
+    arm_point(p(_,_,_,_,R,_)),
+    (   R + 90 =< 180 -> D = 90 ; D = -90 ).
 
 fasten_(A, B) :-
     say("SUB TASK: FASTEN. Fastening ~w to ~w .", [A, B]),

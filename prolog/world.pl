@@ -229,8 +229,9 @@ world_support_level(W, [X,Y,Z0], Ex, Z) :-
 %!  world_box_offenders(+W, +Box, +Exclude, -Names) is det.
 %
 %   The objects that make Box an unsafe place: those sharing volume with
-%   it, and, beyond the first, those its bottom face would rest on (an
-%   object rests on the table or on exactly one object).
+%   it; beyond the first, those its bottom face would rest on; and those
+%   whose bottom face its top would touch (an object rests on the table or
+%   on exactly one object, so nothing may slide under an overhang).
 world_box_offenders(W, Box, Ex, Names) :-
     Box = box(_,_,_,_,Z,_),
     findall(N, ( world_object_box(W, N, B), N \== Ex, boxes_overlap(Box, B) ), Overlap),
@@ -238,7 +239,11 @@ world_box_offenders(W, Box, Ex, Names) :-
                  B = box(_,_,_,_,_,Top), same_number(Top, Z),
                  footprints_overlap(Box, B) ), Supports),
     (   Supports = [_|Extra] -> true ; Extra = [] ),
-    append(Overlap, Extra, Names0),
+    Box = box(_,_,_,_,_,Top0),
+    findall(N, ( world_object_box(W, N, B), N \== Ex,
+                 B = box(_,_,_,_,Bottom,_), same_number(Bottom, Top0),
+                 footprints_overlap(Box, B) ), Above),
+    append([Overlap, Extra, Above], Names0),
     list_to_set(Names0, Names).
 
 %!  world_box_free(+W, +Box, +Exclude) is semidet.

@@ -38,8 +38,15 @@ reset_planner :-
 %   blank lines go.
 normalise(Text, Lines) :-
     split_string(Text, "\n", "", Ls0),
-    maplist([L0, L]>>(split_string(L0, "", " \t\r", [L])), Ls0, Ls1),
+    maplist(strip_trailing, Ls0, Ls1),
     exclude(==(""), Ls1, Lines).
+
+strip_trailing(L0, L) :-
+    string_codes(L0, Cs0), reverse(Cs0, R0),
+    drop_blanks(R0, R), reverse(R, Cs), string_codes(L, Cs).
+
+drop_blanks([C|Cs], R) :- memberchk(C, [0' , 0'\t, 0'\r]), !, drop_blanks(Cs, R).
+drop_blanks(R, R).
 
 capture(Goal, Lines) :-
     with_output_to(string(S), (Goal -> true ; true)),
