@@ -7,6 +7,7 @@
 **   calc [--port PORT] [--speed S] move X Y Z PITCH ROLL GRIP
 **   calc [--port PORT] close             @CLOSE on the object
 **   calc [--port PORT] reset             @RESET: here is home now
+**   calc [--port PORT] qdump             program memory, as Appendix E prints it
 **
 ** PORT defaults to $TEACHMOVER_PORT; S (0..15, the planner's scale)
 ** defaults to 14.  Exit status: 0 done, 1 the arm or the kinematics said
@@ -24,7 +25,7 @@ static int usage(void)
   fprintf(stderr,
           "usage: calc ik X Y Z PITCH ROLL GRIP\n"
           "       calc fk J1 J2 J3 J4 J5 J6\n"
-          "       calc [--port PORT] read | close | reset\n"
+          "       calc [--port PORT] read | close | reset | qdump\n"
           "       calc [--port PORT] [--speed 0..15] move X Y Z PITCH ROLL GRIP\n"
           "PORT defaults to $TEACHMOVER_PORT.\n");
   return 2;
@@ -108,7 +109,7 @@ int main(int argc, char **argv)
     return 0;
   }
   if (strcmp(cmd, "read") && strcmp(cmd, "move") && strcmp(cmd, "reset") &&
-      strcmp(cmd, "close"))
+      strcmp(cmd, "close") && strcmp(cmd, "qdump"))
     return usage();
   if (strcmp(cmd, "move") == 0 ? nargs != 6 : nargs != 0) return usage();
   if (port == NULL || *port == '\0') {
@@ -129,6 +130,14 @@ int main(int argc, char **argv)
     rc = calc_read(c, &r) < 0 ? (printf("lost: %s\n", r.reason), 1) : report(&r);
   } else if (strcmp(cmd, "reset") == 0) {
     rc = calc_reset(c, &r) < 0 ? (printf("lost: %s\n", r.reason), 1) : report(&r);
+  } else if (strcmp(cmd, "qdump") == 0) {
+    static int16_t prog[TM_PROG_STEPS][TM_PROG_WORDS];
+    int n = tm_proto_qdump(calc_proto(c), prog);
+    if (n < 0) printf("lost: %s\n", tm_proto_error(calc_proto(c)));
+    for (int s = 0; s < n; s++)
+      printf("%d,%d,%d,%d,%d,%d,%d,%d\n", s, prog[s][0], prog[s][1], prog[s][2],
+             prog[s][3], prog[s][4], prog[s][5], prog[s][6]);
+    rc = n < 0;
   } else if (strcmp(cmd, "close") == 0) {
     calc_close_grip(c, &r);
     rc = report(&r);
