@@ -44,3 +44,18 @@ const char *micc_kind_name(micc_kind k)
   }
   return "unknown";
 }
+
+void micc_diag_order(const micc_diags *ds, int *order)
+{
+  int i, j;
+  for (i = 0; i < ds->n; i++) {
+    int li = ds->d[i].line > 0 ? ds->d[i].line : 1 << 30;
+    for (j = i; j > 0; j--) {
+      int lj = ds->d[order[j - 1]].line > 0 ? ds->d[order[j - 1]].line : 1 << 30;
+      if (lj <= li)
+        break;
+      order[j] = order[j - 1];
+    }
+    order[j] = i;
+  }
+}

@@ -40,6 +40,9 @@ void micc_diag_init(micc_diags *ds);
 void micc_diag_add(micc_diags *ds, micc_kind kind, int line, int col,
                    const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 int micc_diag_full(const micc_diags *ds);
+/* order[0..n-1] = indices of the stored errors by line, stable; line 0
+** (whole file) last.  order must hold MICC_DIAG_MAX + 1 entries. */
+void micc_diag_order(const micc_diags *ds, int *order);
 /* "syntax", "range", "program" */
 const char *micc_kind_name(micc_kind k);
 

@@ -99,6 +99,7 @@ void micc_lex_next(micc_lex *ls, micc_token *t)
 {
   int c;
   size_t i;
+  t->value = 0;
   if (skip_space(ls) < 0) {
     t->kind = TK_ERROR;
     t->text = ls->src + ls->pos;

@@ -26,29 +26,13 @@ static void put_errors(const micc_diags *ds, const int *order, int line, int *k,
   }
 }
 
-/* Stable order of the stored errors by line; line 0 (whole file) last. */
-static void sort_errors(const micc_diags *ds, int *order)
-{
-  int i, j;
-  for (i = 0; i < ds->n; i++) {
-    int li = ds->d[i].line > 0 ? ds->d[i].line : 1 << 30;
-    for (j = i; j > 0; j--) {
-      int lj = ds->d[order[j - 1]].line > 0 ? ds->d[order[j - 1]].line : 1 << 30;
-      if (lj <= li)
-        break;
-      order[j] = order[j - 1];
-    }
-    order[j] = i;
-  }
-}
-
 void micc_listing(const char *src, size_t len, const micc_code *code,
                   const micc_diags *ds, micc_buf *out)
 {
   int order[MICC_DIAG_MAX + 1];
   size_t pos = 0, step = 0;
   int line = 0, k = 0;
-  sort_errors(ds, order);
+  micc_diag_order(ds, order);
   micc_buf_adds(out, "Line Addr Source\n");
   while (pos < len) {
     const char *nl = memchr(src + pos, '\n', len - pos);

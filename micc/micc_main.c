@@ -209,11 +209,13 @@ fail:
   return -1;
 }
 
+/* Errors in line order, as the listing shows them. */
 static void print_diags(const char *file, const micc_diags *ds)
 {
-  int i;
+  int i, order[MICC_DIAG_MAX + 1];
+  micc_diag_order(ds, order);
   for (i = 0; i < ds->n; i++) {
-    const micc_diag1 *d = &ds->d[i];
+    const micc_diag1 *d = &ds->d[order[i]];
     if (d->line > 0)
       fprintf(stderr, "%s:%d:%d: %s error: %s\n", file, d->line, d->col,
               micc_kind_name(d->kind), d->msg);

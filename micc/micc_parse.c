@@ -133,6 +133,14 @@ static micc_stmt *add_stmt(parser *ps, micc_skind kind, int line, int col)
 {
   micc_prog *prog = ps->prog;
   micc_stmt *s;
+  if (kind != MICC_S_SPEED && prog->nsteps >= MICC_STEPS_MAX) {
+    micc_diag_add(ps->diags, MICC_PROGRAM, line, col,
+                  "program far too long: stopped reading after %d steps "
+                  "(the TeachMover holds %d)", MICC_STEPS_MAX, TM_MEM_STEPS);
+    ps->errors++;
+    prog->stopped = 1;
+    return NULL;
+  }
   if (prog->n == prog->cap) {
     size_t cap = prog->cap ? prog->cap * 2 : 64;
     micc_stmt *p = realloc(prog->s, cap * sizeof *p);
@@ -145,6 +153,8 @@ static micc_stmt *add_stmt(parser *ps, micc_skind kind, int line, int col)
   }
   s = &prog->s[prog->n++];
   memset(s, 0, sizeof *s);
+  if (kind != MICC_S_SPEED)
+    prog->nsteps++;
   s->kind = kind;
   s->line = s->end_line = line;
   s->col = col;
@@ -322,7 +332,8 @@ int micc_parse(const char *src, size_t len, micc_prog *prog, micc_diags *diags)
   ps.errors = 0;
   micc_lex_init(&ps.ls, src, len, diags);
   next(&ps);
-  while (ps.t.kind != TK_EOF && !micc_diag_full(diags) && !prog->nomem) {
+  while (ps.t.kind != TK_EOF && !micc_diag_full(diags) && !prog->nomem &&
+         !prog->stopped) {
     int ok;
     switch (ps.t.kind) {
     case TK_MOVE:  ok = st_move(&ps); break;

@@ -40,6 +40,10 @@ typedef struct micc_point {
   int line;                          /* where it was defined */
 } micc_point;
 
+/* Step statements kept before the parser gives up on a program that is
+** far past the arm's 126 steps (bounds memory on huge inputs). */
+#define MICC_STEPS_MAX 4096
+
 typedef struct micc_prog {
   micc_stmt *s;          /* statements in source order */
   size_t n;              /* number of statements */
@@ -47,7 +51,9 @@ typedef struct micc_prog {
   micc_point *pt;        /* point table: open addressing on the name */
   size_t npt;            /* points defined */
   size_t cappt;          /* table size, a power of two (0 = none yet) */
+  size_t nsteps;         /* statements that take a step (MOVE, OPEN, GRIP) */
   int nomem;             /* an allocation failed: the program is incomplete */
+  int stopped;           /* MICC_STEPS_MAX reached: the rest was not read */
 } micc_prog;
 
 void micc_prog_init(micc_prog *p);
