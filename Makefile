@@ -63,7 +63,10 @@ fuzz: deps-fuzz all
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/share/rvg/prolog $(DESTDIR)$(PREFIX)/bin
-	cp prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
+	install -m 644 prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
+	printf '#!/bin/sh\nexec swipl "%s/share/rvg/prolog/planner.pl" "$$@"\n' "$(PREFIX)" \
+	  > $(DESTDIR)$(PREFIX)/bin/mic-planner
+	chmod 755 $(DESTDIR)$(PREFIX)/bin/mic-planner
 	@for p in $(PARTS); do $(MAKE) -C $$p install PREFIX=$(PREFIX) DESTDIR=$(DESTDIR) || exit 1; done
 
 clean:

@@ -231,4 +231,21 @@ test(reopening_appends, [setup(reset_planner)]) :-
     aggregate_all(count, sub_string(S, _, _, _, "(* File Re-Opened For Output *)"), 3),
     aggregate_all(count, sub_string(S, _, _, _, "=START="), 1).
 
+test(end_of_input_answers_no) :-
+    repo_path('tests/worlds/appendix_f.pl', F),
+    format(string(G), "initialize('~w'), (stack(part1, part2, part3, [3,3,0]) -> true ; true)", [F]),
+    run_planner(G, "", Out),
+    assertion(append(_, ["  Want to clear the top of part3 (y or n)? n",
+                         "Task failed: part3 has part2 on top of it and its top was not cleared.",
+                         "Left undone: fetchFromTo(part3, [3,3,0]), putOn(part2, part3), putOn(part1, part2)."], Out)).
+
+test(unclear_answers_are_asked_again) :-
+    repo_path('tests/worlds/appendix_f.pl', F),
+    format(string(G), "initialize('~w'), (fetchFromTo(part3, [8,0,0]) -> true ; true), world", [F]),
+    run_planner(G, "maybe\nyes\n", Out),
+    assertion(append(_, ["  Want to clear the top of part3 (y or n)? maybe",
+                         "Please answer y or n.",
+                         "  Want to clear the top of part3 (y or n)? yes"|_], Out)),
+    assertion(memberchk("part3 is located at: [8,0,0], oriented: [-90,0,2],", Out)).
+
 :- end_tests(planner).
