@@ -226,6 +226,9 @@ START_TEST(t_rounding)
   ck_assert_int_eq(tm_round_home(0.5), 1);
   ck_assert_int_eq(tm_round_raw(556.35), 556);      /* 370.9 * 1.5 */
   ck_assert_int_eq(tm_round_raw(-1.2), 0);
+  ck_assert_int_eq(tm_round_raw(NAN), 0);
+  ck_assert_int_gt(tm_round_raw(1e300), 0);
+  ck_assert_int_lt(tm_round_home(-INFINITY), 0);
   ck_assert_int_eq(tm_round_raw(-384.0), -383);     /* exact negatives gain one */
   ck_assert_int_eq(tm_round_raw(-384.49), -383);
 }

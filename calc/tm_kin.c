@@ -63,13 +63,21 @@ const tm_consts *tm_default_consts(void)
   return &tm_variant_b;
 }
 
+/* Counts never come near these; the clamp keeps the casts defined for
+** any argument a caller might pass (NaN gives 0). */
+#define RMAX 1e15
+
 long tm_round_raw(double x)
 {
+  if (!(fabs(x) < RMAX))
+    return isnan(x) ? 0 : x > 0 ? (long)RMAX : -(long)RMAX;
   return (long)trunc(x + 0.5);
 }
 
 long tm_round_home(double x)
 {
+  if (!(fabs(x) < RMAX))
+    return isnan(x) ? 0 : x > 0 ? (long)RMAX : -(long)RMAX;
   return (long)lround(x);
 }
 
