@@ -127,13 +127,26 @@ cw(W) :- current_world(W).
 
 held(H) :- cw(W), world_held(W, H).
 
-loc(O, L, Ori) :- cw(W), world_object(W, O, L, Ori, _).
-feat(O, F) :- cw(W), world_object(W, O, _, _, F).
+%   Named objects are unique, so with the name given these are det.
+loc(O, L, Ori) :-
+    cw(W),
+    (   atom(O) -> once(world_object(W, O, L0, Ori0, _)), L = L0, Ori = Ori0
+    ;   world_object(W, O, L, Ori, _)
+    ).
+feat(O, F) :-
+    cw(W),
+    (   atom(O) -> once(world_object(W, O, _, _, F0)), F = F0
+    ;   world_object(W, O, _, _, F)
+    ).
 holding(H) :- held(H).
 arm(L, O) :- cw(W), world_arm(W, L, O).
 
 attr(O, K, V) :-
-    cw(W), world_object_attrs(W, O, As), member(K-V, As).
+    cw(W),
+    (   atom(O), atom(K)
+    ->  once(world_object_attrs(W, O, As)), memberchk(K-V0, As), V = V0
+    ;   world_object_attrs(W, O, As), member(K-V, As)
+    ).
 
 set_attr(O, K, V) :-
     must_be(atom, O), must_be(atom, K),

@@ -15,7 +15,8 @@
 */
 
 :- module(worldfile,
-          [ worldfile_load/2              % +File, -World
+          [ worldfile_load/2,             % +File, -World
+            worldfile_read/3              % +File, -World, -Errors
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
@@ -25,6 +26,17 @@
 %
 %   Prints every problem found (to user_error) and fails if there is one.
 worldfile_load(File, W) :-
+    worldfile_read(File, W, Errs),
+    (   Errs == []
+    ->  true
+    ;   forall(member(E, Errs), format(user_error, "~w~n", [E])),
+        fail
+    ).
+
+%!  worldfile_read(+File, -W, -Errors) is det.
+%
+%   Errors is a list of "FILE:LINE: message" atoms, [] when W is good.
+worldfile_read(File, W, Errors) :-
     (   exists_file(File)
     ->  catch(setup_call_cleanup(open(File, read, S),
                                  read_facts(S, File, Facts, Errs0),
@@ -36,11 +48,7 @@ worldfile_load(File, W) :-
     ->  build(File, Facts, W, Errs)
     ;   Errs = Errs0
     ),
-    (   Errs == []
-    ->  true
-    ;   forall(member(F:L-M, Errs), format(user_error, "~w:~w: ~w~n", [F, L, M])),
-        fail
-    ).
+    maplist([F:L-M, T]>>format(atom(T), "~w:~w: ~w", [F, L, M]), Errs, Errors).
 
 message_to_text(E, T) :-
     (   E = error(Formal, _) -> format(atom(T), "~q", [Formal]) ; format(atom(T), "~q", [E]) ).

@@ -137,7 +137,7 @@ test(calc_rejection_moves_nothing, [setup(reset_planner)]) :-
     current_world(W), W == W0,
     assertion(Out == ["Task failed: CALC refused to move to [6,0,2]: beyond reach."]).
 
-test(safe_placement_finds_a_free_nearby_spot, [setup(reset_planner)]) :-
+test(safe_placement_finds_a_free_nearby_spot, [setup(reset_planner), nondet]) :-
     repo_path('tests/worlds/appendix_f.pl', F), capture(initialize(F), _),
     autoAnswer(yes), safePlacement(yes),
     capture(stack(part1, part2, part3, [3,3,0]), Out),
@@ -170,7 +170,7 @@ test(grip_and_unGrip_by_hand, [setup(reset_planner)]) :-
     capture(( moveArm([6,6,3]), unGrip ), _),
     holding(nothing), loc(part1, L, _), assertion(L == [6,6,0]).
 
-test(putOn_asks_to_clear_the_destination, [setup(reset_planner)]) :-
+test(putOn_asks_to_clear_the_destination, [setup(reset_planner), nondet]) :-
     autoAnswer(yes),
     capture(( putOn(part1, part3), putOn(part2, part3) ), Out),
     current_world(W),
@@ -215,7 +215,7 @@ test(speed_range, [setup(reset_planner)]) :-
     speed(15), capture(\+ speed(16), Out),
     assertion(Out == ["Task failed: speed must be an integer 0..15, not 16."]).
 
-test(save_moves_to_a_named_file, [setup(reset_planner)]) :-
+test(save_moves_to_a_named_file, [setup(reset_planner), nondet]) :-
     tmp_file(moves, F),
     capture(( saveMoves(F), moveArm([6,0,3]), saveMoves(no) ), Out),
     assertion(Out = ["Command output *ENABLED*.", _, _, "Command output *DISABLED*."]),
