@@ -3,6 +3,7 @@
     actuator, the listener interface, safePlacement, the user commands.  */
 :- use_module(util).
 :- use_module(library(readutil)).
+:- use_module(library(process)).
 :- use_module('../../prolog/motion').
 :- use_module('../../prolog/world').
 
@@ -102,7 +103,14 @@ test(failure_midway_keeps_the_world_true) :-
                          "The gripper is holding: nothing."], Out)),
     read_file_to_string(Mic, Text, []),
     split_string(Text, "\n", "", Ls), include([L]>>sub_string(L, 0, _, _, "move"), Ls, Ms), last(Ms, LastLine),
-    assertion(LastLine == "move ( 3.00, 3.00, 5.00, -90.00, 0.00, 3.00 )").
+    assertion(LastLine == "move ( 3.00, 3.00, 5.00, -90.00, 0.00, 3.00 )"),
+    %   and micc compiles it: the file is a whole program.
+    repo_path('micc/micc', Micc),
+    atom_concat(Mic, '.lst', Lst), atom_concat(Mic, '.opc', Opc),
+    process_create(Micc, ['-l', Lst, '-o', Opc, Mic], [stdout(null), stderr(null), process(P)]),
+    process_wait(P, Status),
+    assertion(Status == exit(0)),
+    assertion(exists_file(Opc)).
 
 test(listener_sees_every_motion_of_appendix_e, [setup(reset_planner)]) :-
     with_recorder(capture(assemble(part1, part2, [8.0,0.0,0.0]), _)),
