@@ -1,6 +1,7 @@
 /*  test_golden.pl -- the planner against Appendices A, B, C and F.  */
 :- use_module(util).
 :- use_module(library(readutil)).
+:- use_module(library(process)).
 :- begin_tests(golden, [setup(reset_planner), cleanup(reset_planner)]).
 
 %   Appendix A, exactly as a user runs it: the planner from the shell, in
@@ -42,6 +43,19 @@ test(appendix_c_without_trace_is_the_same_file, [setup(reset_planner)]) :-
     nth1(12, ML, _, MRest), nth1(12, GL, _, GRest),
     assertion(MRest == GRest),
     assertion(memberchk("Assembly Task: Completed.", Out)).
+
+%   The whole chain of the thesis: the planner's MOVES.MIC, compiled by
+%   micc, gives Appendix E's opcodes word for word.
+test(appendix_c_compiles_to_appendix_e, [setup(reset_planner)]) :-
+    in_temp_dir(( capture(( saveMoves(yes), assemble(part1, part2, [8.0,0.0,0.0]) ), _),
+                  repo_path('micc/micc', Micc),
+                  process_create(Micc, ['-l', 'MOVES.lst', '-o', 'MOVES.opc', 'MOVES.MIC'],
+                                 [stdout(null), stderr(null), process(P)]),
+                  process_wait(P, Status),
+                  read_file_to_string('MOVES.opc', Opc, []) )),
+    assertion(Status == exit(0)),
+    repo_path('tests/golden/appendix_e.opc', GF), read_file_to_string(GF, Gold, []),
+    assertion(Opc == Gold).
 
 %   Appendix F: the stack task, answering y, from Appendix F's world.
 test(appendix_f_stack, [setup(reset_planner), nondet]) :-
