@@ -144,8 +144,10 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
         while (isdigit((unsigned char)*c) || (*c == '.' && isdigit((unsigned char)c[1]))) *out++ = *c++;
       } else if (isalpha(ch) || ch == '_') {
         while (isalnum((unsigned char)*c) || *c == '_' ||
-               (*c == '\'' && isalpha((unsigned char)c[1]) && out > w))
-          *out++ = (char)tolower((unsigned char)*c++);
+               (*c == '\'' && isalpha((unsigned char)c[1]) && out > w)) {
+          if (*c != '\'') *out++ = (char)tolower((unsigned char)*c);
+          c++;                      /* don't -> dont */
+        }
       } else if ((ch == '\'' || ch == '"') && strchr(c + 1, (char)ch)) {
         const char *end = strchr(c + 1, (char)ch);
         *out++ = (char)ch;

@@ -1,0 +1,182 @@
+% robot.lex -- the lexicon of robot.syn: stems, semantic vectors, attributes.
+%
+% Reference format plus the extensions of docs/rvg-format.md:
+%   semantic_features    the columns of the semantic ternary vectors
+%   sem VECTOR           an entry's semantic vector; every word of a noun
+%                        phrase must match the phrase's vector so far
+%   attr KEY VALUE       what the word means to Pragma (task, colour ...)
+%   morph noun|verb      the entry is a stem: parts, stacked, holding ...
+%   class number|coord|name   token classes: 90, [8,0,0], part4
+semantic_features red green blue yellow white black small medium large cube block thing arm gripper table
+macros_cat
+  #A      ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q
+  #NOUN   NP NOUN
+  #ADJ    NP ADJ ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q PADJ
+  #PREP   ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q PREP
+  #END    ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q CLOSE
+  #AND    ANDNP ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q ANDCL
+entries
+% ---- verbs: attr task is what Interpret maps to a planner goal
+e stack       cat VERB morph verb attr task stack
+e pile        cat VERB morph verb attr task stack
+e assemble    cat VERB morph verb attr task assemble
+e put         cat VERB morph verb attr task put
+e place       cat VERB morph verb attr task put
+e set         cat VERB morph verb attr task set
+e move        cat VERB morph verb attr task move
+e bring       cat VERB morph verb attr task move
+e carry       cat VERB morph verb attr task move
+e fetch       cat VERB morph verb attr task fetch
+e get         cat VERB morph verb attr task fetch
+e grab        cat VERB morph verb attr task fetch
+e take        cat VERB morph verb attr task fetch
+e pick        cat VERB morph verb attr task fetch
+e lift        cat VERB morph verb attr task fetch
+e hold        cat ATTACH_Q VING VERB morph verb attr task fetch
+e approach    cat VERB morph verb attr task approach
+e go          cat ATTACH_OBJ PRT VERB attr task approach
+e depart      cat VERB morph verb attr task depart
+e raise       cat VERB morph verb attr task depart
+e retract     cat VERB morph verb attr task depart
+e rotate      cat VERB morph verb attr task rotate
+e turn        cat VERB morph verb attr task rotate
+e twist       cat VERB morph verb attr task rotate
+e open        cat VERB morph verb attr task open
+e close       cat VERB morph verb attr task close
+e grip        cat VERB morph verb attr task grip
+e grasp       cat VERB morph verb attr task grip
+e release     cat VERB morph verb attr task release
+e drop        cat VERB morph verb attr task release
+e let         cat VERB attr task release
+e remove      cat VERB morph verb attr task remove
+e delete      cat VERB morph verb attr task remove
+e insert      cat VERB morph verb attr task insert
+e add         cat VERB morph verb attr task insert
+e create      cat VERB morph verb attr task insert
+e save        cat VERB morph verb attr task save
+e record      cat VERB morph verb attr task save
+e log         cat VERB morph verb attr task save
+e trace       cat VERB morph verb attr task trace
+e show        cat VERB morph verb attr task show
+e display     cat VERB morph verb attr task show
+e list        cat VERB morph verb attr task show
+e describe    cat VERB morph verb attr task show
+e help        cat VERB attr task help
+e connect     cat VERB morph verb attr task connect
+e disconnect  cat VERB morph verb attr task disconnect
+e mate        cat VERB morph verb attr task mate
+e screw       cat VERB morph verb attr task mate
+e fasten      cat VERB morph verb attr task fasten
+e glue        cat VERB morph verb attr task fasten
+e weld        cat VERB morph verb attr task fasten
+e initialize  cat VERB morph verb attr task initialize
+e initialise  cat VERB morph verb attr task initialize
+e reset       cat VERB attr task initialize
+e quit        cat VERB attr task quit
+e exit        cat VERB attr task quit
+e bye         cat VERB attr task quit
+e stop        cat VERB morph verb attr task stop
+e do          cat NOT
+e not         cat NOT
+e dont        cat NOT
+e please      cat POLITE
+% ---- particles
+e up          cat ATTACH_OBJ PRT attr prt up
+e down        cat ATTACH_OBJ PRT attr prt down
+% ---- nouns (stems)
+e part        cat #NOUN morph noun sem -arm..table attr kind part
+e block       cat #NOUN morph noun sem -arm..table attr kind part
+e object      cat #NOUN morph noun sem -arm..table attr kind part
+e thing       cat #NOUN morph noun sem -arm..table attr kind part
+e piece       cat #NOUN morph noun sem -arm..table attr kind part
+e one         cat #NOUN morph noun sem -arm..table attr kind part
+e cube        cat #NOUN morph noun sem -arm..table +cube -block attr kind part attr shape cube
+e brick       cat #NOUN morph noun sem -arm..table -cube +block attr kind part attr shape block
+e arm         cat #NOUN morph noun sem -red..thing +arm -gripper -table attr kind arm
+e gripper     cat #NOUN morph noun sem -red..arm +gripper -table attr kind gripper
+e hand        cat #NOUN morph noun sem -red..arm +gripper -table attr kind gripper
+e grip        cat #NOUN sem -red..arm +gripper -table attr kind gripper
+e robot       cat #NOUN morph noun sem -red..thing +arm -gripper -table attr kind arm
+e table       cat #NOUN morph noun sem -red..gripper +table attr kind table
+e world       cat #NOUN attr kind world
+e move        cat #NOUN morph noun attr kind moves
+e motion      cat #NOUN morph noun attr kind moves
+e speed       cat #NOUN attr kind speed
+e colour      cat #NOUN attr kind colour
+e color       cat #NOUN attr kind colour
+e shape       cat #NOUN attr kind shape
+e size        cat #NOUN attr kind size
+e position    cat #NOUN attr kind place
+e location    cat #NOUN attr kind place
+e top         cat #NOUN attr kind top
+e help        cat #NOUN attr kind help
+% ---- adjectives: colour, size (semantic vectors exclude each other)
+e red         cat #ADJ sem -red..black +red attr colour red
+e green       cat #ADJ sem -red..black +green attr colour green
+e blue        cat #ADJ sem -red..black +blue attr colour blue
+e yellow      cat #ADJ sem -red..black +yellow attr colour yellow
+e white       cat #ADJ sem -red..black +white attr colour white
+e black       cat #ADJ sem -red..black +black attr colour black
+e small       cat #ADJ sem -small..large +small attr size small
+e little      cat #ADJ sem -small..large +small attr size small
+e tiny        cat #ADJ sem -small..large +small attr size small
+e medium      cat #ADJ sem -small..large +medium attr size medium
+e big         cat #ADJ sem -small..large +large attr size large
+e large       cat #ADJ sem -small..large +large attr size large
+e many        cat ADJ attr q many
+e other       cat ADJ attr other yes
+e there       cat ATTACH_Q PADJ attr kind there
+% ---- determiners and pronouns
+e the         cat NP DET attr det the
+e a           cat NP DET attr det a
+e an          cat NP DET attr det a
+e any         cat NP DET attr det a
+e some        cat NP DET attr det a
+e this        cat NP DET attr det the
+e it          cat NP PRON attr pron it
+e itself      cat NP PRON attr pron it
+e me          cat NP PRON attr pron me
+% ---- prepositions
+e on          cat #PREP attr prep on
+e onto        cat #PREP attr prep on
+e on_top_of   cat #PREP attr prep on
+e upon        cat #PREP attr prep on
+e at          cat #PREP attr prep at
+e to          cat #PREP attr prep to
+e in          cat #PREP attr prep in
+e into        cat #PREP attr prep to
+e with        cat #PREP attr prep with
+e by          cat #PREP attr prep by
+e under       cat #PREP attr prep under
+e beneath     cat #PREP attr prep under
+e below       cat #PREP attr prep under
+e underneath  cat #PREP attr prep under
+e from        cat #PREP attr prep from
+e off         cat #PREP attr prep from
+e of          cat #PREP attr prep of
+% ---- numbers, coordinates, names, units
+class number  cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q NUMBER
+class coord   cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q COORD
+class name    cat NP NAME
+e degree      cat UNIT morph noun attr unit degree
+e inch        cat UNIT attr unit inch
+e inches      cat UNIT attr unit inch
+% ---- conjunctions, relative clauses, naming
+e and         cat #AND attr conj and
+e ,           cat #AND attr conj and
+e then        cat #A ANDCL attr conj then
+e called      cat CALLED
+e named       cat CALLED
+e that        cat RELC #A
+e which       cat RELC #A WHDET attr q which
+e who         cat RELC #A
+% ---- question words and the copula
+e what        cat WHAT WHDET attr q what
+e where       cat WHAT attr q where
+e how         cat WHDET attr q how
+e is          cat QCOP #A COP RELCOP attr q is
+e are         cat QCOP #A COP RELCOP attr q is
+e does        cat QCOP #A COP attr q is
+% ---- the end
+e .           cat #END
+e ?           cat #END

@@ -1,0 +1,73 @@
+# rvg-c: the Register Vector Grammar engine and the rvg English shell.
+#   make            build rvg
+#   make test       unit tests (ASan/UBSan), peer conformance, robot corpus
+#   make bench      words/s and ns/word, robot and peer grammars, vs a DCG
+#   make fuzz       libFuzzer on the grammar/lexicon loaders (FUZZ_TIME s)
+#   make install    PREFIX/DESTDIR honoured
+
+CC      ?= cc
+CFLAGS  ?= -O2 -g
+WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer
+PREFIX  ?= /usr/local
+DESTDIR ?=
+SWIPL_CFLAGS := $(shell pkg-config --cflags swipl)
+SWIPL_LIBS   := $(shell pkg-config --libs swipl) -Wl,-rpath,$(shell pkg-config --variable=libdir swipl)
+EDIT_LIBS    := -ledit
+FUZZ_TIME ?= 60
+PEER    ?= ../../shared/peer-rvg
+
+CORE    := vec.c scan.c syn.c lex.c parse.c
+APP     := $(CORE) world.c pragma.c plan.c shell.c edit.c main.c
+HDRS    := $(wildcard *.h)
+
+.PHONY: all test bench fuzz clean install unit conformance corpus e2e
+
+all: rvg
+
+rvg: $(APP) $(HDRS)
+	$(CC) $(CFLAGS) $(WARN) $(SWIPL_CFLAGS) -o $@ $(APP) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
+
+rvg-asan: $(APP) $(HDRS)
+	$(CC) -O1 -g $(WARN) $(SAN) $(SWIPL_CFLAGS) -o $@ $(APP) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
+
+test_unit: test_unit.c $(CORE) world.c pragma.c $(HDRS)
+	$(CC) -O1 -g $(WARN) $(SAN) -o $@ test_unit.c $(CORE) world.c pragma.c -lcmocka -lm
+
+# The C tests run under ASan/UBSan.  The embedded SWI-Prolog keeps its
+# heap until exit, so runs of rvg-asan set ASAN_OPTIONS=detect_leaks=0.
+test: test_unit rvg-asan rvg
+	@st=0; \
+	./test_unit 2>&1 || st=1; \
+	sh ../tests/rvg/conformance.sh ./rvg-asan $(PEER) || st=1; \
+	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/corpus.sh ./rvg-asan queue || st=1; \
+	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/corpus.sh ./rvg-asan backtrack || st=1; \
+	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/e2e.sh ./rvg-asan || st=1; \
+	if [ $$st = 0 ]; then echo "rvg-c: all tests passed"; else echo "rvg-c: TESTS FAILED"; fi; \
+	exit $$st
+
+bench_rvg: bench.c $(CORE) $(HDRS)
+	$(CC) -O2 -g $(WARN) -o $@ bench.c $(CORE) -lm
+
+bench: bench_rvg
+	./bench_rvg ../lexicon/robot.syn ../lexicon/robot.lex ../tests/rvg/corpus.tsv \
+	  $(PEER)/bregs.syn $(PEER)/bregs.lex $(PEER)/expected.tsv
+	swipl -q -g main -t halt ../tests/rvg/dcg_bench.pl ../tests/rvg/corpus.tsv
+
+fuzz_load: fuzz_load.c $(CORE) $(HDRS)
+	clang -O1 -g -fsanitize=fuzzer,address,undefined -o $@ fuzz_load.c $(CORE)
+
+fuzz: fuzz_load
+	mkdir -p fuzz-corpus
+	cp -f ../lexicon/robot.syn ../lexicon/robot.lex fuzz-corpus/ 2>/dev/null || true
+	./fuzz_load -max_total_time=$(FUZZ_TIME) -max_len=8192 fuzz-corpus
+
+install: rvg
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/rvg/lexicon $(DESTDIR)$(PREFIX)/share/rvg/prolog
+	install -m 755 rvg $(DESTDIR)$(PREFIX)/bin/rvg
+	install -m 644 ../lexicon/robot.syn ../lexicon/robot.lex $(DESTDIR)$(PREFIX)/share/rvg/lexicon/
+	install -m 644 ../prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
+
+clean:
+	rm -f rvg rvg-asan test_unit bench_rvg fuzz_load *.o
+	rm -rf fuzz-corpus crash-* leak-* timeout-* oom-*

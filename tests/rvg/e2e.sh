@@ -1,0 +1,60 @@
+#!/bin/sh
+# End-to-end: English in, the planner's final world out, through the
+# embedded SWI-Prolog.  usage: e2e.sh RVG   (run from rvg-c/)
+RVG=${1:-./rvg}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+pass=0; fail=0
+tmp=${TMPDIR:-/tmp}/rvg-e2e.$$
+check() {   # name, expected file, actual file
+  if diff -u "$2" "$3" > "$tmp.diff"; then pass=$((pass+1)); else
+    fail=$((fail+1)); echo "e2e FAILED: $1"; head -40 "$tmp.diff"; fi
+}
+# 1. Appendix F told in English ends in Appendix F's final world.
+cat > "$tmp.f" <<'W'
+part1 is located at: [3,3,2.5], oriented: [-90,0,1],
+  features: [1,1,1].
+part2 is located at: [3,3,1], oriented: [-90,0,1.5],
+  features: [1.5,1.5,1.5].
+part3 is located at: [3,3,0], oriented: [-90,0,2],
+  features: [4,2,1].
+The arm is located at: [3, 3, 5], Pitch=-90, Roll=0, Grip=3.
+
+The gripper is holding: nothing.
+W
+for s in "stack part1 on part2 on part3 at 3 3 0" \
+         "Stack the small red cube on the green cube on the big blue block at [3,3,0]." \
+         "please stack part1 on part2 on part3 at (3, 3, 0)"; do
+  "$RVG" --world "$ROOT/tests/worlds/appendix_f.pl" --quiet -c "$s" -c "show the world" > "$tmp.out" 2>&1
+  check "Appendix F: $s" "$tmp.f" "$tmp.out"
+done
+# 2. The assembly of 3.2.4 in English = the planner's goal typed in Prolog.
+( cd "$ROOT" && swipl -q -g "create_prolog_flag(rvg_embedded,true,[]),use_module(prolog/planner),autoAnswer(yes),with_output_to(string(_),assemble(part1,part2,[8,0,0])),world" -t halt ) > "$tmp.want" 2>&1
+"$RVG" --quiet -c "assemble part1 and part2 at 8 0 0" -c "show the world" > "$tmp.out" 2>&1
+check "assemble in English = assemble/3 in Prolog" "$tmp.want" "$tmp.out"
+# 3. Conjoined commands and "it", then questions about the result.
+"$RVG" --quiet -c "pick up part3 and put it at 2 5 0" -c "where is part3?" -c "what is the gripper holding?" > "$tmp.out" 2>&1
+printf '%s\n' "part3 is at [2,5,0], on the table." "The gripper is holding nothing." > "$tmp.want"
+check "pick up and put it" "$tmp.want" "$tmp.out"
+# 4. Attributes live in the planner's world: insert, ask, remove, count.
+"$RVG" --quiet -c "insert a blue cube called part4 at 3 3 0" -c "what colour is part4?" \
+  -c "which parts are blue?" -c "remove part2" -c "how many parts are there?" -c "is part4 on the table?" > "$tmp.out" 2>&1
+printf '%s\n' "part4 is blue." "part3 and part4." "3: part1, part3 and part4." "Yes." > "$tmp.want"
+check "insert/attributes/remove" "$tmp.want" "$tmp.out"
+# 5. Put the red block on the green one, then what is on it.
+"$RVG" --quiet -c "put the red block on the green one" -c "what is on part2?" -c "is part1 on part2?" > "$tmp.out" 2>&1
+printf '%s\n' "part1 is on part2." "Yes." > "$tmp.want"
+check "putOn by description" "$tmp.want" "$tmp.out"
+# 6. Failures give messages and a non-zero status, never a crash.
+for s in "put part1 on part9" "fly to the moon" "pick up the cube" "stack part1 on part1 on part2" "put the red green block on part3"; do
+  "$RVG" --quiet -c "$s" > "$tmp.out" 2>&1; rc=$?
+  if [ "$rc" = 1 ] && [ -s "$tmp.out" ]; then pass=$((pass+1)); else
+    fail=$((fail+1)); echo "e2e FAILED: '$s' should fail with status 1 and a message (rc=$rc)"; cat "$tmp.out"; fi
+done
+# 7. Sentences on standard input, the shell without a terminal.
+printf '%s\n' "move the arm to 5 5 5" "where is the arm?" | "$RVG" --quiet > "$tmp.out" 2>&1
+printf '%s\n' "The arm is at [5,5,5]." > "$tmp.want"
+check "sentences on stdin" "$tmp.want" "$tmp.out"
+rm -f "$tmp".*
+echo "rvg end-to-end: $pass passed, $fail failed"
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
