@@ -11,10 +11,11 @@ WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
 SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer
 PREFIX  ?= /usr/local
 DESTDIR ?=
-SWIPL_CFLAGS := $(shell pkg-config --cflags swipl)
+SWIPL_CFLAGS := $(patsubst -I%,-isystem %,$(shell pkg-config --cflags swipl))
 SWIPL_LIBS   := $(shell pkg-config --libs swipl) -Wl,-rpath,$(shell pkg-config --variable=libdir swipl)
 EDIT_LIBS    := -ledit
 FUZZ_TIME ?= 60
+CLANG   ?= $(shell command -v clang || command -v clang-14 || echo clang)
 PEER    ?= ../../shared/peer-rvg
 
 CORE    := vec.c scan.c syn.c lex.c parse.c
@@ -49,18 +50,31 @@ test: test_unit rvg-asan rvg
 bench_rvg: bench.c $(CORE) $(HDRS)
 	$(CC) -O2 -g $(WARN) -o $@ bench.c $(CORE) -lm
 
+# Both strategies on the robot corpus and the peer sentences, then the
+# same robot corpus (the same tokens) through an equivalent SWI-Prolog
+# DCG, and the ratio of their ns/word.
 bench: bench_rvg
-	./bench_rvg ../lexicon/robot.syn ../lexicon/robot.lex ../tests/rvg/corpus.tsv \
-	  $(PEER)/bregs.syn $(PEER)/bregs.lex $(PEER)/expected.tsv
-	swipl -q -g main -t halt ../tests/rvg/dcg_bench.pl ../tests/rvg/corpus.tsv
+	@./bench_rvg ../lexicon/robot.syn ../lexicon/robot.lex ../tests/rvg/corpus.tsv \
+	  $(PEER)/bregs.syn $(PEER)/bregs.lex $(PEER)/expected.tsv -t bench-tokens.txt > bench.out
+	@swipl -q -g main -t halt ../tests/rvg/dcg_bench.pl bench-tokens.txt >> bench.out
+	@cat bench.out
+	@awk '/^robot/ { ns[$$2] = $$(NF-6) } /^dcg/ { d = $$(NF) } \
+	  /^dcg/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") d = $$(i-1) } \
+	  /^robot/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") ns[$$2] = $$(i-1) } \
+	  END { printf "ratio  DCG ns/word / RVG ns/word: backtrack %.1fx, queue %.1fx\n", d/ns["backtrack"], d/ns["queue"] }' bench.out
+	@rm -f bench.out bench-tokens.txt
 
 fuzz_load: fuzz_load.c $(CORE) $(HDRS)
-	clang -O1 -g -fsanitize=fuzzer,address,undefined -o $@ fuzz_load.c $(CORE)
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -o $@ fuzz_load.c $(CORE) -lm
 
+# Seeds: the robot grammar+lexicon, the peer pair if present, and small
+# hand-made files; FUZZ_TIME bounds the run (seconds).
 fuzz: fuzz_load
 	mkdir -p fuzz-corpus
-	cp -f ../lexicon/robot.syn ../lexicon/robot.lex fuzz-corpus/ 2>/dev/null || true
-	./fuzz_load -max_total_time=$(FUZZ_TIME) -max_len=8192 fuzz-corpus
+	{ cat ../lexicon/robot.syn; echo '%%LEX'; cat ../lexicon/robot.lex; } > fuzz-corpus/robot
+	if [ -f $(PEER)/bregs.syn ]; then { cat $(PEER)/bregs.syn; echo '%%LEX'; cat $(PEER)/bregs.lex; } > fuzz-corpus/bregs; fi
+	printf 'ordering_features A B\nproductions\np X cond +A change -A..B action lex\ninitfinal X\n%%%%LEX\nentries\ne a cat X\n' > fuzz-corpus/mini
+	./fuzz_load -max_total_time=$(FUZZ_TIME) -max_len=16384 -timeout=10 fuzz-corpus
 
 install: rvg
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/rvg/lexicon $(DESTDIR)$(PREFIX)/share/rvg/prolog

@@ -816,7 +816,7 @@ static void interpret_question(rvg_pragma *d, form *F, const rvg_world *w, rvg_i
   }
   /* which X are P / how many X are P / what is P */
   if (!strcmp(q, "which") || !strcmp(q, "how") || (!strcmp(q, "what") && subj < 0)) {
-    int idx[RVG_WORLD_MAXOBJ], n = 0, err = 0;
+    int idx[RVG_WORLD_MAXOBJ] = { 0 }, n = 0, err = 0;
     if (F->predpp >= 0 && F->p[F->predpp].np >= 0 &&
         (obj_kind(F, F->p[F->predpp].np, "gripper") || obj_kind(F, F->p[F->predpp].np, "arm"))) {
       answer(out, "The gripper is holding %s.", w->holding, 0, 0);

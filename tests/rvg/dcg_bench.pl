@@ -1,0 +1,133 @@
+/*  dcg_bench.pl -- the robot grammar as the DCG a Prolog user would write.
+
+    Same coverage as lexicon/robot.syn + robot.lex (syntax only), over the
+    same tokens: rvg-c's bench_rvg writes the tokenized corpus (one
+    sentence per line, coordinates already joined, a final "."), and this
+    program times phrase/2 on each token list for about a second and
+    prints words/s and ns/word, for `make bench` to set beside the RVG
+    figures.  Morphology is a table lookup here too (the stems' inflected
+    forms are listed), so both sides do the same work per word except
+    tokenizing, which only the RVG side is timed for.
+
+    usage: swipl -q -g main -t halt dcg_bench.pl TOKENS
+*/
+:- use_module(library(readutil)).
+:- use_module(library(lists)).
+
+main :-
+    current_prolog_flag(argv, [File|_]),
+    read_file_to_string(File, S, []),
+    split_string(S, "\n", "", Lines0),
+    exclude(==(""), Lines0, Lines),
+    maplist(line_tokens, Lines, Sents),
+    aggregate_all(count, (member(T, Sents), phrase(sentence, T)), Ok),
+    length(Sents, N),
+    foldl([T,A0,A]>>(length(T,L), A is A0+L), Sents, 0, Words),
+    get_time(T0),
+    bench_loop(Sents, T0, 0, Rounds, T1),
+    Secs is T1 - T0,
+    WPS is Words*Rounds/Secs,
+    NS is Secs*1e9/(Words*Rounds),
+    format("dcg    swipl     ~d sentences (~d parse) ~0f words/s ~0f ns/word~n", [N, Ok, WPS, NS]).
+
+bench_loop(Sents, T0, R0, R, T) :-
+    forall(member(Toks, Sents), ignore(phrase(sentence, Toks))),
+    R1 is R0+1,
+    get_time(Now),
+    (   Now - T0 >= 1.0 -> R = R1, T = Now ; bench_loop(Sents, T0, R1, R, T) ).
+
+line_tokens(Line, Toks) :-
+    split_string(Line, " ", " ", Parts0),
+    exclude(==(""), Parts0, Parts),
+    maplist([P,A]>>atom_string(A, P), Parts, Toks).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - the grammar - - */
+
+sentence --> rclause, more_clauses, end.
+end --> ['.'] ; ['?'].
+more_clauses --> conj_clause, rclause, more_clauses.
+more_clauses --> [].
+conj_clause --> [and] ; [','] ; [then].
+
+rclause --> neg, polite, imperative.
+rclause --> question.
+neg --> [W], { neg(W) }, neg.
+neg --> [].
+polite --> [please] ; [].
+
+imperative --> [V], { verb(V) }, particle, args.
+particle --> [W], { particle(W) } ; [].
+args --> np_list, particle, complements.
+args --> complements.
+np_list --> np, more_nps.
+more_nps --> [W], { conj(W) }, np, more_nps.
+more_nps --> [].
+complements --> complement, complements.
+complements --> [].
+complement --> [P], { prep(P) }, pobj.
+complement --> number, unit.
+complement --> coord.
+pobj --> np ; number, unit ; coord.
+number --> [N], { atom(N), atom_number(N, _) }.
+coord --> [C], { atom(C), sub_atom(C, 0, 1, _, '[') }.
+unit --> [U], { unit(U) } ; [].
+
+np --> np_core, np_mods.
+np_core --> [D], { det(D) }, adjs, [N], { noun(N) }.
+np_core --> adjs1, [N], { noun(N) }.
+np_core --> [N], { name_word(N) }.
+np_core --> [P], { pron(P) }.
+adjs --> [A], { adj(A) }, adjs.
+adjs --> [].
+adjs1 --> adjs.
+np_mods --> [W], { called(W) }, [N], { name_word(N) }, np_mods.
+np_mods --> [R], { relpro(R) }, [C], { cop(C) }, rel_pred.
+np_mods --> [].
+rel_pred --> [P], { prep(P) }, pobj.
+rel_pred --> [A], { adj(A) }.
+
+question --> [W], { wh(W) }, [C], { cop(C) }, q_rest.
+question --> [W], { whdet(W) }, q_noun, [C], { cop(C) }, q_rest.
+question --> [C], { cop(C) }, np, q_pred.
+q_noun --> adjs, [N], { noun(N) }.
+q_rest --> np, q_pred.
+q_rest --> q_pred.
+q_pred --> [P], { prep(P) }, pobj.
+q_pred --> [A], { adj(A) }.
+q_pred --> [there].
+q_pred --> [V], { ving(V) }, opt_np.
+q_pred --> [].
+opt_np --> np ; [].
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - the lexicon - - */
+
+verb(W) :- memberchk(W, [stack,pile,assemble,put,place,set,move,bring,carry,fetch,get,grab,take,
+    pick,lift,hold,approach,go,depart,raise,retract,rotate,turn,twist,open,close,grip,grasp,
+    release,drop,let,remove,delete,insert,add,create,save,record,log,trace,show,display,list,
+    describe,help,connect,disconnect,mate,screw,fasten,glue,weld,initialize,initialise,reset,
+    quit,exit,bye,stop]).
+neg(W) :- memberchk(W, [do,not,dont]).
+particle(W) :- memberchk(W, [up,down,go]).
+noun(W) :- memberchk(W, [part,parts,block,blocks,object,objects,thing,things,piece,pieces,one,ones,
+    cube,cubes,brick,bricks,arm,gripper,hand,grip,robot,table,world,move,moves,motion,motions,
+    speed,colour,color,shape,size,position,location,top,help]).
+adj(W) :- memberchk(W, [red,green,blue,yellow,white,black,small,little,tiny,medium,big,large,many,other]).
+det(W) :- memberchk(W, [the,a,an,any,some,this,how,which,what]).
+pron(W) :- memberchk(W, [it,itself,me]).
+prep(W) :- memberchk(W, [on,onto,on_top_of,upon,at,to,in,into,with,by,under,beneath,below,
+    underneath,from,off,of]).
+unit(W) :- memberchk(W, [degree,degrees,inch,inches]).
+conj(W) :- memberchk(W, [and,',']).
+called(W) :- memberchk(W, [called,named]).
+relpro(W) :- memberchk(W, [that,which,who]).
+cop(W) :- memberchk(W, [is,are,does]).
+wh(W) :- memberchk(W, [what,where]).
+whdet(W) :- memberchk(W, [which,what,how]).
+ving(W) :- memberchk(W, [holding]).
+name_word(W) :-
+    atom(W),
+    (   sub_atom(W, 0, 1, _, Q), memberchk(Q, ['''', '"'])
+    ->  true
+    ;   atom_codes(W, [C|Cs]), code_type(C, alpha),
+        member(D, Cs), code_type(D, digit), !
+    ).
