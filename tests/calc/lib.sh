@@ -74,7 +74,8 @@ finish() {
 
 # tally FILE: count the "ok - " / "not ok - " lines a helper program printed.
 tally() {
-    cat "$1"
+    grep -E '^(not )?ok - ' "$1"
+    grep -q '^not ok - ' "$1" && { echo "--- output of the failing phase:"; cat "$1"; }
     PASS=$((PASS + $(grep -c '^ok - ' "$1")))
     FAIL=$((FAIL + $(grep -c '^not ok - ' "$1")))
 }

@@ -19,6 +19,7 @@ stop_tmsim m
 # speed 4 (byte 64): 24 ms per half-step; 1095 half-steps x 0.5 = 13 s
 start_tmsim s --speed-factor 0.5
 ( sleep 1.5; kill -USR1 "$(pid_of s)" ) &
+K=$!
 run stop "$TMP/s"
 tally "$TMP/stop.txt"
 same "$(grep -c ' @STEP' "$TMP/s.log")" 2 "STOP: one @STEP per robot_move, none resent"
@@ -26,9 +27,10 @@ stop_tmsim s
 
 start_tmsim l --speed-factor 0.5
 ( sleep 1.5; stop_tmsim l; start_tmsim l; touch "$TMP/restarted" ) &
+K=$!
 run lost "$TMP/l" "$TMP/restarted"
 tally "$TMP/lost.txt"
-wait
+wait "$K"
 stop_tmsim l
 
 finish
