@@ -19,7 +19,8 @@ FUZZCC   ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/n
 CALC     := ../calc
 MCFLAGS  := $(CFLAGS) $(WARN) -std=c11 -D_GNU_SOURCE -I$(CALC)
 SRCS     := micc_buf.c micc_diag.c micc_lex.c micc_parse.c micc_code.c micc_list.c micc.c
-HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h
+HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h download.h $(CALC)/tm_proto.h
+DL_LIBS  := $(CALC)/libtmlink.a $(shell pkg-config --libs libserialport 2>/dev/null || echo -lserialport) -lutil
 OBJS     := $(SRCS:.c=.o)
 SANOBJS  := $(SRCS:.c=.san.o)
 
@@ -28,9 +29,9 @@ SANOBJS  := $(SRCS:.c=.san.o)
 all: micc micc-san
 
 kin:
-	$(MAKE) -C $(CALC) kin-all
+	$(MAKE) -C $(CALC) kin-all libtmlink.a
 
-$(CALC)/libtmkin.a $(CALC)/libtmkin-san.a: kin
+$(CALC)/libtmkin.a $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a: kin
 
 %.o: %.c $(HDRS)
 	$(CC) $(MCFLAGS) -c -o $@ $<
@@ -38,11 +39,11 @@ $(CALC)/libtmkin.a $(CALC)/libtmkin-san.a: kin
 %.san.o: %.c $(HDRS)
 	$(CC) $(MCFLAGS) $(SAN) -c -o $@ $<
 
-micc: $(OBJS) micc_main.o $(CALC)/libtmkin.a
-	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_main.o $(CALC)/libtmkin.a -lm
+micc: $(OBJS) micc_main.o download.o $(CALC)/libtmkin.a $(CALC)/libtmlink.a
+	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_main.o download.o $(DL_LIBS) $(CALC)/libtmkin.a -lm
 
-micc-san: $(SANOBJS) micc_main.san.o $(CALC)/libtmkin-san.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $(SANOBJS) micc_main.san.o $(CALC)/libtmkin-san.a -lm
+micc-san: $(SANOBJS) micc_main.san.o download.san.o $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $(SANOBJS) micc_main.san.o download.san.o $(DL_LIBS) $(CALC)/libtmkin-san.a -lm
 
 micc_bench: $(OBJS) micc_bench.o $(CALC)/libtmkin.a
 	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_bench.o $(CALC)/libtmkin.a -lm

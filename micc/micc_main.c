@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "download.h"
 #include "micc.h"
 
 #define MAX_SOURCE (64L * 1024 * 1024)   /* refuse larger inputs */
@@ -28,6 +29,7 @@ typedef struct micc_opts {
   const char *listing;    /* -l: listing path, "-" = stdout, NULL = default */
   const char *opcodes;    /* -o: opcode path, "-" = stdout, NULL = default */
   int verbose;            /* -v: a summary line on success */
+  const char *download;   /* --download: port to write the program to, or NULL */
 } micc_opts;
 
 static const char *const progname = "micc";   /* in every message */
@@ -40,6 +42,8 @@ static void usage(FILE *f)
     "  -l, --listing=FILE  write the listing to FILE (default FILE.lst; - = stdout)\n"
     "  -o, --opcodes=FILE  write the opcodes to FILE (default FILE.opc; - = stdout)\n"
     "  -v, --verbose       say what was written when the program compiles\n"
+    "      --download=PORT write the program into the TeachMover on PORT\n"
+    "                      (@QWRITE, then @QDUMP to verify; exit 3 if that fails)\n"
     "  -h, --help          show this help\n"
     "  -V, --version       show the version\n"
     "Exit status: 0 compiled, 1 errors in the program (listing written,\n"
@@ -54,6 +58,7 @@ static int parse_options(int argc, char **argv, micc_opts *o)
     { "listing", required_argument, NULL, 'l' },
     { "opcodes", required_argument, NULL, 'o' },
     { "verbose", no_argument,       NULL, 'v' },
+    { "download", required_argument, NULL, 'D' },
     { "help",    no_argument,       NULL, 'h' },
     { "version", no_argument,       NULL, 'V' },
     { NULL, 0, NULL, 0 }
@@ -66,6 +71,7 @@ static int parse_options(int argc, char **argv, micc_opts *o)
     case 'l': o->listing = optarg; break;
     case 'o': o->opcodes = optarg; break;
     case 'v': o->verbose = 1; break;
+    case 'D': o->download = optarg; break;
     case 'h': usage(stdout); return MICC_EXIT_OK;
     case 'V': printf("micc %s\n", MICC_VERSION); return MICC_EXIT_OK;
     case ':':
@@ -252,6 +258,16 @@ int main(int argc, char **argv)
   else if (r.status == MICC_EXIT_OK &&
            write_file(o.opcodes ? o.opcodes : opc, r.opcodes.p, r.opcodes.n) != 0)
     st = MICC_EXIT_USAGE;
+  if (st == MICC_EXIT_OK && o.download) {
+    char err[512];
+    if (micc_download(o.download, r.opcodes.p, r.opcodes.n, 1, err, sizeof err) < 0) {
+      fprintf(stderr, "%s: download failed: %s\n", progname, err);
+      st = MICC_EXIT_DOWNLOAD;
+    } else {
+      fprintf(stderr, "%s: %s: downloaded to %s and verified\n", progname, o.input,
+              o.download);
+    }
+  }
   if (st == MICC_EXIT_ERRORS)
     fprintf(stderr, "%s: %s: %d error%s; listing written, no opcode file\n", progname,
             o.input, r.diags.total, r.diags.total == 1 ? "" : "s");
