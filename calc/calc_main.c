@@ -8,6 +8,7 @@
 **   calc [--port PORT] close             @CLOSE on the object
 **   calc [--port PORT] reset             @RESET: here is home now
 **   calc [--port PORT] qdump             program memory, as Appendix E prints it
+**   calc [--port PORT] run               @RUN the stored program from step 0
 **
 ** PORT defaults to $TEACHMOVER_PORT; S (0..15, the planner's scale)
 ** defaults to 14.  Exit status: 0 done, 1 the arm or the kinematics said
@@ -25,7 +26,7 @@ static int usage(void)
   fprintf(stderr,
           "usage: calc ik X Y Z PITCH ROLL GRIP\n"
           "       calc fk J1 J2 J3 J4 J5 J6\n"
-          "       calc [--port PORT] read | close | reset | qdump\n"
+          "       calc [--port PORT] read | close | reset | qdump | run\n"
           "       calc [--port PORT] [--speed 0..15] move X Y Z PITCH ROLL GRIP\n"
           "PORT defaults to $TEACHMOVER_PORT.\n");
   return 2;
@@ -71,6 +72,39 @@ static int report(const calc_result *r)
   return 1;
 }
 
+/* @RUN, waiting as long as the stored program takes: @QDUMP it first and
+** add up the arm time of its moves from the current registers. */
+static int run_program(calc *c, calc_result *r)
+{
+  static int16_t prog[TM_PROG_STEPS][TM_PROG_WORDS];
+  int32_t reg[TM_NMOTORS], pos[TM_NMOTORS], d[TM_NMOTORS];
+  double ms = 0;
+  int speed;
+  tm_proto_result pr;
+  tm_proto *p = calc_proto(c);
+  if (!tm_proto_registers(p, reg) || tm_proto_qdump(p, prog) < 0) {
+    printf("lost: %s\n", tm_proto_error(p));
+    return 1;
+  }
+  for (int s = 0; s < TM_PROG_STEPS && tm_proto_unpack(prog[s], &speed, pos) == 0x01; s++) {
+    for (int i = 0; i < TM_NMOTORS; i++) d[i] = pos[i] - reg[i];
+    ms += tm_proto_step_timeout_ms(speed, d, 1.0) - TM_REPLY_MS;
+    memcpy(reg, pos, sizeof reg);
+  }
+  tm_proto_run(p, 0, (int)(ms + TM_REPLY_MS), &pr);
+  memset(r, 0, sizeof *r);
+  if (pr.status == TM_PROTO_LOST) {
+    printf("lost: %s\n", pr.why);
+    return 1;
+  }
+  r->outcome = pr.status == TM_PROTO_OK ? CALC_OK : CALC_STOPPED;
+  snprintf(r->reason, sizeof r->reason, "%s", pr.why);
+  r->known = 1;
+  memcpy(r->reg, pr.reg, sizeof r->reg);
+  calc_fk(r->reg, &r->actual);
+  return report(r);
+}
+
 int main(int argc, char **argv)
 {
   const char *port = getenv("TEACHMOVER_PORT");
@@ -109,7 +143,7 @@ int main(int argc, char **argv)
     return 0;
   }
   if (strcmp(cmd, "read") && strcmp(cmd, "move") && strcmp(cmd, "reset") &&
-      strcmp(cmd, "close") && strcmp(cmd, "qdump"))
+      strcmp(cmd, "close") && strcmp(cmd, "qdump") && strcmp(cmd, "run"))
     return usage();
   if (strcmp(cmd, "move") == 0 ? nargs != 6 : nargs != 0) return usage();
   if (port == NULL || *port == '\0') {
@@ -138,6 +172,8 @@ int main(int argc, char **argv)
       printf("%d,%d,%d,%d,%d,%d,%d,%d\n", s, prog[s][0], prog[s][1], prog[s][2],
              prog[s][3], prog[s][4], prog[s][5], prog[s][6]);
     rc = n < 0;
+  } else if (strcmp(cmd, "run") == 0) {
+    rc = run_program(c, &r);
   } else if (strcmp(cmd, "close") == 0) {
     calc_close_grip(c, &r);
     rc = report(&r);
