@@ -17,6 +17,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
   char err[512];
+  rvg_syn_quiet = 1;
   char *buf = malloc(size + 1);
   if (!buf) return 0;
   memcpy(buf, data, size);

@@ -443,6 +443,12 @@ int rvg_lex_write(const rvg_lexicon *x, const char *path)
 {
   FILE *f = fopen(path, "w");
   if (!f) return -1;
+  rvg_lex_print(x, f);
+  return fclose(f) == 0 ? 0 : -1;
+}
+
+void rvg_lex_print(const rvg_lexicon *x, FILE *f)
+{
   if (x->nsem) {
     fprintf(f, "semantic_features");
     for (int i = 0; i < x->nsem; i++) fprintf(f, " %s", x->sem[i]);
@@ -461,5 +467,4 @@ int rvg_lex_write(const rvg_lexicon *x, const char *path)
     if (e->morph & RVG_MORPH_VERB) fprintf(f, " morph verb");
     fprintf(f, "\n");
   }
-  return fclose(f) == 0 ? 0 : -1;
 }

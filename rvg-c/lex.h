@@ -5,6 +5,7 @@
 #define rvg_lex_h
 
 #include <stddef.h>
+#include <stdio.h>
 #include "syn.h"
 
 enum rvg_class {                     /* token classes (extension) */
@@ -79,5 +80,7 @@ int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out);
 const char *rvg_lex_attr(const rvg_entry *e, const char *key);
 /* Write the lexicon back in .lex format (used by the editor). */
 int rvg_lex_write(const rvg_lexicon *x, const char *path);
+/* The same text to an open stream. */
+void rvg_lex_print(const rvg_lexicon *x, FILE *f);
 
 #endif

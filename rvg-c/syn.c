@@ -25,6 +25,9 @@ typedef struct loader {
   rvg_grammar *g;                    /* the grammar being built */
 } loader;
 
+FILE *rvg_syn_warnings;              /* NULL: stderr; set to silence */
+int rvg_syn_quiet;                   /* nonzero: no warnings at all */
+
 static char *dupstr(const char *t)
 {
   size_t n = strlen(t) + 1;
@@ -110,8 +113,10 @@ static int parse_actions(loader *L, rvg_prod *p)
         a.kind = RVG_ACT_SAVE;
         a.arg = find_name(g->bound, g->nbound, s->text);
         if (a.arg < 0) {               /* the reference drops it silently */
-          fprintf(stderr, "%s:%d:%d: warning: unknown boundary %s, save dropped\n",
-                  s->file, s->tline, s->tcol, s->text);
+          if (!rvg_syn_quiet)
+            fprintf(rvg_syn_warnings ? rvg_syn_warnings : stderr,
+                    "%s:%d:%d: warning: unknown boundary %s, save dropped\n",
+                    s->file, s->tline, s->tcol, s->text);
           rvg_scan_next(s);
           continue;
         }
@@ -307,6 +312,12 @@ int rvg_syn_write(const rvg_grammar *g, const char *path)
 {
   FILE *f = fopen(path, "w");
   if (!f) return -1;
+  rvg_syn_print(g, f);
+  return fclose(f) == 0 ? 0 : -1;
+}
+
+void rvg_syn_print(const rvg_grammar *g, FILE *f)
+{
   fprintf(f, "ordering_features");
   for (int i = 0; i < g->nfeat; i++) fprintf(f, " %s", g->feat[i]);
   fprintf(f, "\n");
@@ -339,5 +350,4 @@ int rvg_syn_write(const rvg_grammar *g, const char *path)
     fprintf(f, "\n");
   }
   fprintf(f, "initfinal %s\n", g->prod[g->initfinal].name);
-  return fclose(f) == 0 ? 0 : -1;
 }

@@ -5,6 +5,7 @@
 #define rvg_syn_h
 
 #include <stddef.h>
+#include <stdio.h>
 #include "vec.h"
 
 enum rvg_act_kind {
@@ -46,6 +47,10 @@ typedef struct rvg_grammar {
   rvg_word *init;                    /* initial state: initfinal's change on ? */
 } rvg_grammar;
 
+/* Where loader warnings go (NULL = stderr) and a switch to mute them. */
+extern FILE *rvg_syn_warnings;
+extern int rvg_syn_quiet;
+
 /* Load a grammar from text; NULL with "file:line:col: message" in err. */
 rvg_grammar *rvg_syn_parse(const char *file, const char *src, size_t len,
                            char *err, size_t errsize);
@@ -58,6 +63,8 @@ int rvg_syn_find(const rvg_grammar *g, const char *name);
 int rvg_syn_feature(const rvg_grammar *g, const char *name);
 /* Write the grammar back in .syn format (used by the editor). */
 int rvg_syn_write(const rvg_grammar *g, const char *path);
+/* The same text to an open stream. */
+void rvg_syn_print(const rvg_grammar *g, FILE *f);
 /* Recompute init and lexes after the editor changed productions. */
 void rvg_syn_refresh(rvg_grammar *g);
 /* A fresh vector of the grammar's width (all ?), or NULL. */

@@ -54,6 +54,44 @@ done
 printf '%s\n' "move the arm to 5 5 5" "where is the arm?" | "$RVG" --quiet > "$tmp.out" 2>&1
 printf '%s\n' "The arm is at [5,5,5]." > "$tmp.want"
 check "sentences on stdin" "$tmp.want" "$tmp.out"
+# 8. The Editor: edits, a refused edit, try, and a save that round-trips:
+#    the saved grammar and lexicon parse the corpus exactly as the originals.
+cp "$ROOT/lexicon/robot.syn" "$tmp.syn"; cp "$ROOT/lexicon/robot.lex" "$tmp.lex"
+printf '%s\n' "add e shove cat VERB attr task put" "try shove part1 at 3 3 0" \
+  "add p BAD cond +NOPE change" "delete feature ZZZ" "add feature FOO" "delete feature FOO" \
+  "delete e shove" "try shove part1 at 3 3 0" "save $tmp.s2.syn $tmp.s2.lex" "quit" \
+  | "$RVG" edit --grammar "$tmp.syn" --lexicon "$tmp.lex" > "$tmp.out" 2>&1
+cat > "$tmp.want" <<'W'
+ok
+parse succeeds: VERB:shove NP:NAME:part1 ATTACH_OBJ:PREP:at COORD:[3,3,0] CLOSE:.
+refused: grammar:34:13: Expected ordering feature but found 'NOPE'
+no syntactic feature ZZZ
+ok
+ok
+ok
+shove is not in lexicon
+W
+echo "saved $tmp.s2.syn and $tmp.s2.lex" >> "$tmp.want"
+sed 1d "$tmp.out" > "$tmp.out2"
+check "editor session" "$tmp.want" "$tmp.out2"
+grep -v '^#' "$ROOT/tests/rvg/corpus.tsv" | cut -f1 | grep -v '^$' > "$tmp.sent"
+"$RVG" --syntax-only --grammar "$ROOT/lexicon/robot.syn" --lexicon "$ROOT/lexicon/robot.lex" < "$tmp.sent" > "$tmp.a"
+"$RVG" --syntax-only --grammar "$tmp.s2.syn" --lexicon "$tmp.s2.lex" < "$tmp.sent" > "$tmp.b"
+check "editor save round-trips the robot grammar" "$tmp.a" "$tmp.b"
+# 9. The robot on tmsim (CALC's simulator) through --port, when it is built.
+if [ -x "$ROOT/calc/tmsim" ] && [ -f "$ROOT/prolog/robot.pl" ]; then
+  "$ROOT/calc/tmsim" --link "$tmp.tty" --log "$tmp.tmlog" --quiet > /dev/null 2>&1 &
+  tpid=$!
+  i=0; while [ ! -e "$tmp.tty" ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i+1)); done
+  timeout 120 "$RVG" --port "$tmp.tty" --quiet -c "move the arm to 5 5 5" -c "where is the arm?" > "$tmp.out" 2>&1
+  kill "$tpid" 2>/dev/null; wait "$tpid" 2>/dev/null
+  printf '%s\n' "The arm is at [5,5,5]." > "$tmp.want"
+  grep -v '^Connected to' "$tmp.out" > "$tmp.out2"
+  check "--port on tmsim" "$tmp.want" "$tmp.out2"
+  if grep -q '@STEP' "$tmp.tmlog"; then pass=$((pass+1)); else fail=$((fail+1)); echo "e2e FAILED: tmsim got no @STEP"; fi
+else
+  echo "e2e: calc/tmsim not built, --port test skipped"
+fi
 rm -f "$tmp".*
 echo "rvg end-to-end: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
