@@ -11,6 +11,7 @@
 #   test_tmsim     cmocka: the simulated controller             (under $(SAN))
 #   test_calc      cmocka: CALC moves/recovery, fake link        (under $(SAN))
 #   ../tests/calc/*.sh   end-to-end against tmsim (N passed, N failed)
+#   fuzz_link      libFuzzer: host parser on random replies, tmsim on random commands
 #
 # Plain objects are built -fPIC without sanitizers (calc.so is loaded into
 # swipl, where ASan cannot be the first library); the unit tests compile
@@ -93,10 +94,19 @@ link-test: $(LINK_TESTS) $(LINK_PROGS)
 link-bench: bench_link tmsim
 	timeout 120 ./bench_link
 
-link-fuzz:
-	@echo "link-fuzz: no fuzz target for the link (the reply parser is covered by test_proto)"
+LINK_FUZZCC ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
+LINK_FUZZTIME ?= 30
+
+fuzz_link: fuzz_link.c tmsim_arm.c $(LINK_CORE_SRC) $(LINK_CORE_HDR) tm_kin.c
+	$(LINK_FUZZCC) -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
+	  -o $@ fuzz_link.c tmsim_arm.c $(LINK_CORE_SRC) tm_kin.c $(LINK_LIBS)
+
+link-fuzz: fuzz_link
+	mkdir -p fuzz-link-corpus
+	./fuzz_link -max_total_time=$(LINK_FUZZTIME) -max_len=4096 -timeout=10 fuzz-link-corpus
 
 link-clean:
+	rm -rf fuzz_link fuzz-link-corpus
 	rm -f $(LINK_PROGS) $(LINK_TESTS) bench_link libtmlink.a \
 	  $(LINK_CORE_OBJ) tmsim_arm.o calc_pl.o calc_main.o tmsim.o
 
