@@ -7,6 +7,7 @@
 ** arm's 9600 baud line (about 960 bytes/s, so a @READ exchange costs ~35
 ** ms on the wire); the numbers measure the software, not the link.
 */
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -40,7 +41,10 @@ int main(void)
 
   snprintf(link, sizeof link, "/tmp/bench-tmsim-%d", (int)getpid());
   char *argv[] = { "tmsim", "--link", link, "--speed-factor", "0", "--quiet", NULL };
-  if (posix_spawn(&pid, "./tmsim", NULL, NULL, argv, environ) != 0) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);  /* its pty name */
+  if (posix_spawn(&pid, "./tmsim", &fa, NULL, argv, environ) != 0) {
     perror("bench_link: ./tmsim");
     return 1;
   }

@@ -7,8 +7,8 @@
 # the pid each one was given.
 
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-CALC="$ROOT/calc/calc"
-TMSIM="$ROOT/calc/tmsim"
+CALC=${CALC_BIN:-"$ROOT/calc/calc"}
+TMSIM=${TMSIM_BIN:-"$ROOT/calc/tmsim"}
 SWIPL=${SWIPL:-swipl}
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/calc-e2e.XXXXXX")
 PASS=0
