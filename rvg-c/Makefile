@@ -69,12 +69,17 @@ fuzz_load: fuzz_load.c $(CORE) $(HDRS)
 
 # Seeds: the robot grammar+lexicon, the peer pair if present, and small
 # hand-made files; FUZZ_TIME bounds the run (seconds).
-fuzz: fuzz_load
-	mkdir -p fuzz-corpus
+fuzz_sent: fuzz_sent.c $(CORE) world.c pragma.c $(HDRS)
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -o $@ fuzz_sent.c $(CORE) world.c pragma.c -lm
+
+fuzz: fuzz_load fuzz_sent
+	mkdir -p fuzz-corpus fuzz-sent-corpus
+	grep -v '^#' ../tests/rvg/corpus.tsv | cut -f1 | split -l 1 - fuzz-sent-corpus/s
 	{ cat ../lexicon/robot.syn; echo '%%LEX'; cat ../lexicon/robot.lex; } > fuzz-corpus/robot
 	if [ -f $(PEER)/bregs.syn ]; then { cat $(PEER)/bregs.syn; echo '%%LEX'; cat $(PEER)/bregs.lex; } > fuzz-corpus/bregs; fi
 	printf 'ordering_features A B\nproductions\np X cond +A change -A..B action lex\ninitfinal X\n%%%%LEX\nentries\ne a cat X\n' > fuzz-corpus/mini
 	./fuzz_load -max_total_time=$(FUZZ_TIME) -max_len=16384 -timeout=10 fuzz-corpus
+	./fuzz_sent -max_total_time=$(FUZZ_TIME) -max_len=2048 -timeout=10 fuzz-sent-corpus
 
 install: rvg
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/rvg/lexicon $(DESTDIR)$(PREFIX)/share/rvg/prolog
@@ -83,5 +88,5 @@ install: rvg
 	install -m 644 ../prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
 
 clean:
-	rm -f rvg rvg-asan test_unit bench_rvg fuzz_load *.o
-	rm -rf fuzz-corpus crash-* leak-* timeout-* oom-*
+	rm -f rvg rvg-asan test_unit bench_rvg fuzz_load fuzz_sent *.o
+	rm -rf fuzz-corpus fuzz-sent-corpus crash-* leak-* timeout-* oom-*

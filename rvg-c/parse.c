@@ -107,7 +107,9 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
   memset(s, 0, sizeof *s);
   size_t len = strlen(line);
   /* room for the words, separators and up to two inserted characters */
-  char *buf = malloc(2 * len + 16);
+  /* room for the words and their NULs (2 len), coordinates rewritten
+  ** (under 2 len more), multiword joins (under 2 len more) and a '.' */
+  char *buf = malloc(6 * len + 64);
   char **words = NULL;
   int cap = 0;
   if (!buf) return -1;

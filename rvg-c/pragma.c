@@ -510,7 +510,8 @@ static void interpret_command(rvg_pragma *d, form *F, const rvg_world *w, rvg_in
   if (!strcmp(t, "help")) { goal(out, "help", 0, 0, 0, 0); return; }
   if (!strcmp(t, "initialize")) { goal(out, "initialize", 0, 0, 0, 0); return; }
   if (!strcmp(t, "show")) {
-    if (obj < 0 || obj_kind(F, obj, "world") || obj_kind(F, obj, "moves")) { goal(out, "world", 0, 0, 0, 0); return; }
+    if (obj < 0 || obj_kind(F, obj, "world") || obj_kind(F, obj, "moves") ||
+        (F->n[obj].plural && is_thing_kind(F->n[obj].kind))) { goal(out, "world", 0, 0, 0, 0); return; }
     if (one_object(d, F, obj, w, a, out) < 0) return;
     const rvg_object *o = rvg_world_find(w, a);
     char pos[64];
