@@ -35,8 +35,8 @@ typedef struct tm_link tm_link;
 ** message with tm_link_fail().  read returns bytes read (>0), 0 on timeout. */
 typedef struct tm_link_ops {
   const char *kind;                                          /* "sp", "tty", "fake" */
-  int  (*write)(tm_link *l, const char *buf, size_t n, int timeout_ms);
-  int  (*read)(tm_link *l, char *buf, size_t n, int timeout_ms);
+  int  (*write)(tm_link *l, const char *buf, size_t n, int timeout_ms);  /* all N or -1 */
+  int  (*read)(tm_link *l, char *buf, size_t n, int timeout_ms);   /* >0, 0 timeout, -1 */
   int  (*flush_input)(tm_link *l);                           /* drop unread input */
   void (*close)(tm_link *l);                                 /* free everything */
 } tm_link_ops;
