@@ -33,6 +33,17 @@ full :-
             maplist([A,B]>>(abs(A-B) < 1.0e-6), [X,Y,Z,P,R,G], [8,0,5,-90,90,3]) )),
     check('tmsim\'s registers = the kinematics of that point', at_counts(p(8,0,5,-90,90,3))).
 
+%   Range checking before anything is sent, and no arm at all.
+reject :-
+    port(Port),
+    robotPort(Port), connected(yes),
+    check('reject: a point beyond reach fails the task', \+ moveArm([30,0,0])),
+    check('reject: the arm has not moved',
+          ( planner:arm_point(p(X,Y,Z,P,R,G)),
+            maplist([A,B]>>(A =:= B), [X,Y,Z,P,R,G], [5,0,0,-90,0,0]) )),
+    robotPort('/nonexistent/teachmover'),
+    check('no arm: connected(yes) fails', \+ connected(yes)).
+
 stop :-
     port(Port),
     robotPort(Port), connected(yes),

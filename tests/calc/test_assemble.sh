@@ -37,6 +37,17 @@ awk -F, 'NR > 1 && $2 != 0 {
 check "the @STEPs visit exactly Appendix E's counts, steps 1..$moves" cmp -s "$TMP/visited" "$TMP/appendix_e"
 stop_tmsim a
 
+# range checking first: nothing is sent for a rejected point
+start_tmsim r
+run reject "$TMP/r"
+tally "$TMP/reject.txt"
+same "$(steps_in_log r)" 0 "reject: no @STEP reached the arm"
+grep -q "Task failed: .*30,0,0.*beyond reach" "$TMP/reject.txt"
+check "reject: the planner gives the reason" [ $? -eq 0 ]
+grep -q "cannot connect to /nonexistent/teachmover: .*No such file" "$TMP/reject.txt"
+check "no arm: the planner says why it cannot connect" [ $? -eq 0 ]
+stop_tmsim r
+
 # STOP key part way through the task (speed 10: about 1.1 s per move at 0.1)
 start_tmsim s --speed-factor 0.1
 ( sleep 2; kill -USR1 "$(pid_of s)" ) &
