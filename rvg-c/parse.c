@@ -390,27 +390,29 @@ static const rvg_word *sem_after(rvg_parser *p, int en, const rvg_word *fsem)
   return v;
 }
 
-static void trace_line(rvg_parser *p, const char *what, const char *name,
-                       const char *word, const rvg_word *cssr,
+static void trace_line(rvg_parser *p, const rvg_sentence *s, const char *what,
+                       const char *name, const char *word, const rvg_word *cssr,
                        const rvg_event *ev)
 {
   char vec[2048];
   if (!p->trace) return;
   rvg_vec_format(cssr, p->g->nw, p->g->nfeat, p->g->feat, 0, vec, sizeof vec);
-  fprintf(p->trace, "  %-9s %s%s%s  CSSR: %s", what, name, word ? ":" : "", word ? word : "", vec);
-  /* the CPSR: words of the current frame */
-  const rvg_event *e = ev;
-  char frame[512];
-  size_t k = 0;
-  frame[0] = '\0';
-  int role = -1;
-  for (; e && e->kind != RVG_EV_START; e = e->prev) {
+  fprintf(p->trace, "  %-5s %s%s%s\n        CSSR: %s\n", what, name, word ? ":" : "", word ? word : "", vec);
+  /* the CPSR's current frame: its role, its words, its semantic vector */
+  const char *words[16];
+  int n = 0, role = -1;
+  const rvg_word *fsem = ev ? ev->fsem : NULL;
+  for (const rvg_event *e = ev; e && e->kind != RVG_EV_START; e = e->prev) {
     if (e->kind == RVG_EV_OPEN) { role = e->prod; break; }
+    if (e->kind == RVG_EV_FIRE && e->word >= 0 && n < 16) words[n++] = s->word[e->word];
   }
-  (void)k;
-  if (role >= 0) {
-    snprintf(frame, sizeof frame, "  CPSR: frame %s", p->g->role[role]);
-    fprintf(p->trace, "%s", frame);
+  if (role < 0 && n == 0) return;
+  fprintf(p->trace, "        CPSR: %s[", role >= 0 ? p->g->role[role] : "-");
+  for (int i = n - 1; i >= 0; i--) fprintf(p->trace, "%s%s", words[i], i ? " " : "");
+  fprintf(p->trace, "]");
+  if (fsem && p->x->nsem) {
+    rvg_vec_format(fsem, p->x->snw, p->x->nsem, p->x->sem, 0, vec, sizeof vec);
+    fprintf(p->trace, " sem: %s", vec);
   }
   fprintf(p->trace, "\n");
 }
@@ -535,7 +537,11 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
             st.ev = ne;
           }
           if (lexed) {
-            trace_line(p, "lex", q->name, s->word[st.word], st.vec, st.ev);
+            if (p->trace) {              /* show the CSSR after the change */
+              rvg_word *after = vdup(p, st.vec, nw);
+              if (after) rvg_vec_change(after, q->change, nw);
+              trace_line(p, s, "lex", q->name, s->word[st.word], after ? after : st.vec, st.ev);
+            }
             st.word++;
             if (st.word == s->n) {
               if (rvg_vec_match(st.vec, g->prod[g->initfinal].cond, nw)) {
@@ -555,7 +561,7 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
           const rvg_event *ne = ev_push(p, s, st.ev, RVG_EV_FIRE, pr, -1, -1, st.ev->fsem);
           if (!ne) { status = RVG_NOMEM; goto done; }
           st.ev = ne;
-          trace_line(p, "fire", q->name, NULL, st.vec, st.ev);
+          trace_line(p, s, "fire", q->name, NULL, st.vec, st.ev);
         }
       }
       st.entry++;
@@ -704,8 +710,8 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
     }
     if (y.ev->tlen > p->furthest->tlen) p->furthest = y.ev;
     if (lexed) {
-      trace_line(p, "lex", q->name, c->s->word[c->word], y.vec, y.ev);
       if (c->word + 1 == c->s->n) {
+        trace_line(p, c->s, "lex", q->name, c->s->word[c->word], y.vec, y.ev);
         c->reached_end = 1;
         if (rvg_vec_match(y.vec, g->prod[g->initfinal].cond, nw)) {
           p->path = y.ev;
@@ -715,6 +721,7 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
         continue;
       }
       rvg_vec_change(y.vec, q->change, nw);
+      trace_line(p, c->s, "lex", q->name, c->s->word[c->word], y.vec, y.ev);
       if (qset_add(p, c->next, &y) < 0) return -1;
       continue;
     }
@@ -723,7 +730,7 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
     if (!ne) return -1;
     y.ev = ne;
     if (y.ev->tlen > p->furthest->tlen) p->furthest = y.ev;
-    trace_line(p, "fire", q->name, NULL, y.vec, y.ev);
+    trace_line(p, c->s, "fire", q->name, NULL, y.vec, y.ev);
     /* merge states already explored for this word and entry: the same
     ** CSSR and memory with the same productions left behave the same */
     y.left = l2;

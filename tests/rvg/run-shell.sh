@@ -1,0 +1,15 @@
+#!/bin/sh
+# Start tmsim (CALC's TeachMover simulator) on a private pty link and the
+# rvg English shell connected to it; tmsim is stopped (by its pid) when
+# the shell ends.  For the top-level `make run`.  Extra arguments go to rvg.
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/rvg-run.XXXXXX")
+"$ROOT/calc/tmsim" --link "$TMP/tty" --log "$TMP/tmsim.log" --quiet > "$TMP/tmsim.out" 2>&1 &
+TPID=$!
+trap 'kill "$TPID" 2>/dev/null; rm -rf "$TMP"' EXIT
+trap 'exit 2' INT TERM
+i=0
+while [ ! -e "$TMP/tty" ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
+if [ ! -e "$TMP/tty" ]; then echo "run-shell: tmsim did not start"; cat "$TMP/tmsim.out"; exit 1; fi
+echo "tmsim is on $TMP/tty (log $TMP/tmsim.log)"
+"$ROOT/rvg-c/rvg" --port "$TMP/tty" "$@"
