@@ -17,7 +17,26 @@
 #include <stdlib.h>
 #include <string.h>
 #include <termios.h>
+#include <time.h>
 #include <unistd.h>
+
+/* Milliseconds left until DEADLINE (monotonic), so that a signal
+** interrupting poll() does not restart the whole timeout. */
+static int left_ms(const struct timespec *deadline)
+{
+  struct timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  long ms = (deadline->tv_sec - now.tv_sec) * 1000L + (deadline->tv_nsec - now.tv_nsec) / 1000000L;
+  return ms < 0 ? 0 : (int)ms;
+}
+
+static void deadline_in(struct timespec *d, int ms)
+{
+  clock_gettime(CLOCK_MONOTONIC, d);
+  d->tv_sec += ms / 1000;
+  d->tv_nsec += (long)(ms % 1000) * 1000000L;
+  if (d->tv_nsec >= 1000000000L) { d->tv_sec++; d->tv_nsec -= 1000000000L; }
+}
 
 typedef struct tty_impl {
   int fd;                      /* the open tty, non-blocking */
@@ -32,9 +51,11 @@ static int tty_write(tm_link *l, const char *buf, size_t n, int timeout_ms)
 {
   size_t done = 0;
   int fd = tty_fd(l);
+  struct timespec dl;
+  deadline_in(&dl, timeout_ms);
   while (done < n) {
     struct pollfd p = { fd, POLLOUT, 0 };
-    int r = poll(&p, 1, timeout_ms);
+    int r = poll(&p, 1, left_ms(&dl));
     if (r < 0 && errno == EINTR) continue;
     if (r < 0) return tm_link_fail(l, "%s: poll: %s", l->name, strerror(errno));
     if (r == 0) return tm_link_fail(l, "%s: write timed out", l->name);
@@ -51,9 +72,11 @@ static int tty_write(tm_link *l, const char *buf, size_t n, int timeout_ms)
 static int tty_read(tm_link *l, char *buf, size_t n, int timeout_ms)
 {
   int fd = tty_fd(l);
+  struct timespec dl;
+  deadline_in(&dl, timeout_ms);
   for (;;) {
     struct pollfd p = { fd, POLLIN, 0 };
-    int r = poll(&p, 1, timeout_ms);
+    int r = poll(&p, 1, left_ms(&dl));
     if (r < 0 && errno == EINTR) continue;
     if (r < 0) return tm_link_fail(l, "%s: poll: %s", l->name, strerror(errno));
     if (r == 0) return 0;
