@@ -3,7 +3,7 @@
 # PREFIX and DESTDIR; every variable here is LINK_.
 #
 #   calc.so        foreign library for the planner (use_foreign_library)
-#   calc           command line: ik, fk, read, move, reset
+#   calc           command line: ik, fk, read, move, close, reset, qdump, run
 #   tmsim          TeachMover simulator on a pty
 #   test_proto     cmocka: protocol against the fake link       (under $(SAN))
 #   test_link_sp   cmocka: libserialport glue, -Wl,--wrap=sp_*  (under $(SAN))
