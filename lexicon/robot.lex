@@ -125,7 +125,7 @@ e big         cat #ADJ sem -small..large +large attr size large
 e large       cat #ADJ sem -small..large +large attr size large
 e many        cat ADJ attr q many
 e other       cat ADJ attr other yes
-e there       cat ATTACH_Q PADJ attr kind there
+e there       cat EXIST ATTACH_Q PADJ attr kind there
 % ---- determiners and pronouns
 e the         cat NP DET attr det the
 e a           cat NP DET attr det a
@@ -164,7 +164,7 @@ e inches      cat UNIT attr unit inch
 % ---- conjunctions, relative clauses, naming
 e and         cat #AND attr conj and
 e ,           cat #AND attr conj and
-e then        cat #A ANDCL attr conj then
+e then        cat #A ANDCL POLITE attr conj then
 e called      cat CALLED
 e named       cat CALLED
 e that        cat RELC #A

@@ -665,7 +665,10 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
   int nw = g->nw;
   for (int i = 0; i < e->nprod && c->status != RVG_OK; i++) {
     if (!left[i]) continue;
-    int pr = e->prod[i];
+    int pr = e->prod[i], dup = 0;
+    for (int j = 0; j < i && !dup; j++)  /* an earlier copy still left does */
+      dup = left[j] && e->prod[j] == pr; /* the same: fire the first only */
+    if (dup) continue;
     const rvg_prod *q = &g->prod[pr];
     if (++p->steps > p->budget) { p->exhausted = 1; return 0; }
     if (!rvg_vec_match(x->vec, q->cond, nw) || !sem_ok(p, pr, c->en, x->ev->fsem)) continue;

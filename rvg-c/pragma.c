@@ -120,6 +120,7 @@ typedef struct form {
   int vobj;                          /* object of the -ing verb */
   char predcolour[16], predsize[16], predshape[16]; /* "is part1 red" */
   int predthere;                     /* "are there" */
+  int exist;                         /* "is there a ...", "are there ..." */
   int predpp;                        /* "is part2 on part1", "what is on" */
   char err[160];                     /* a form that makes no sense */
 } form;
@@ -193,6 +194,7 @@ static void read_form(const rvg_clause *c, form *F)
     const rvg_frame *fr = &c->f[i];
     const char *r = fr->role;
     if (!strcmp(r, "neg")) F->neg = 1;
+    else if (!strcmp(r, "there")) F->exist = 1;
     else if (!strcmp(r, "act")) {
       if (F->question) {
         if (fr->n) snprintf(F->ving, sizeof F->ving, "%s", fr->w[0].stem);
@@ -681,7 +683,11 @@ static void interpret_command(rvg_pragma *d, form *F, const rvg_world *w, rvg_in
     snprintf(out->focus, sizeof out->focus, "%s", a);
     int held = strcmp(w->holding, a) == 0;
     if (dest < 0 && !F->hasloc) {
-      if (!strcmp(F->prt, "down") && held) {
+      if (!strcmp(F->prt, "down") && !held) {
+        snprintf(out->text, sizeof out->text, "I am not holding %s.", a);
+        return;
+      }
+      if (!strcmp(F->prt, "down")) {
         double p[3] = { w->arm[0], w->arm[1], 0 };
         rvg_world_fmt_pos(p, l, sizeof l);
         goal(out, "placeAt(%s)", l, 0, 0, 0);
@@ -865,6 +871,21 @@ static void interpret_question(rvg_pragma *d, form *F, const rvg_world *w, rvg_i
     describe(w, rvg_world_find(w, a), buf, sizeof buf);
     answer(out, "%s", buf, 0, 0);
     snprintf(out->focus, sizeof out->focus, "%s", a);
+    return;
+  }
+  /* is there a X (P) / are there X (P) */
+  if (!strcmp(q, "is") && F->exist) {
+    int idx[RVG_WORLD_MAXOBJ] = { 0 }, n = 0, err = 0;
+    if (subj < 0) { error(out, "Is there what?"); return; }
+    for (int i = 0; i < w->n; i++) {
+      if (!matches(F, &F->n[subj], w, i, 0)) continue;
+      if (pred_holds(d, F, w, i, out, &err)) idx[n++] = i;
+      if (err) return;
+    }
+    if (!n) { answer(out, "No.", 0, 0, 0); return; }
+    list_names(w, idx, n, " and ", buf, sizeof buf);
+    answer(out, "Yes: %s.", buf, 0, 0);
+    if (n == 1) snprintf(out->focus, sizeof out->focus, "%s", w->obj[idx[0]].name);
     return;
   }
   /* is X P */

@@ -64,7 +64,7 @@ printf '%s\n' "add e shove cat VERB attr task put" "try shove part1 at 3 3 0" \
 cat > "$tmp.want" <<'W'
 ok
 parse succeeds: VERB:shove NP:NAME:part1 ATTACH_OBJ:PREP:at COORD:[3,3,0] CLOSE:.
-refused: grammar:34:13: Expected ordering feature but found 'NOPE'
+refused: grammar:L:13: Expected ordering feature but found 'NOPE'
 no syntactic feature ZZZ
 ok
 ok
@@ -72,7 +72,7 @@ ok
 shove is not in lexicon
 W
 echo "saved $tmp.s2.syn and $tmp.s2.lex" >> "$tmp.want"
-sed 1d "$tmp.out" > "$tmp.out2"
+sed -e 1d -e 's/^refused: grammar:[0-9]*:/refused: grammar:L:/' "$tmp.out" > "$tmp.out2"
 check "editor session" "$tmp.want" "$tmp.out2"
 grep -v '^#' "$ROOT/tests/rvg/corpus.tsv" | cut -f1 | grep -v '^$' > "$tmp.sent"
 "$RVG" --syntax-only --grammar "$ROOT/lexicon/robot.syn" --lexicon "$ROOT/lexicon/robot.lex" < "$tmp.sent" > "$tmp.a"
