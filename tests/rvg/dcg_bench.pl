@@ -47,6 +47,7 @@ sentence --> rclause, more_clauses, end.
 end --> ['.'] ; ['?'].
 more_clauses --> conj_clause, rclause, more_clauses.
 more_clauses --> [].
+conj_clause --> [','], [then].
 conj_clause --> [and] ; [','] ; [then].
 
 rclause --> neg, polite, imperative.
@@ -88,6 +89,7 @@ rel_pred --> [A], { adj(A) }.
 
 question --> [W], { wh(W) }, [C], { cop(C) }, q_rest.
 question --> [W], { whdet(W) }, q_noun, [C], { cop(C) }, q_rest.
+question --> [C], { cop(C) }, [there], np, q_pred.
 question --> [C], { cop(C) }, np, q_pred.
 q_noun --> adjs, [N], { noun(N) }.
 q_rest --> np, q_pred.
