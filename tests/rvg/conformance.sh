@@ -30,7 +30,17 @@ done
 if cmp -s "$tmp.all" "$tmp.want"; then pass=$((pass+1)); else
   # order of expected.tsv is bregs, wh, rel
   fail=$((fail+1)); echo "conformance: sentin.* files differ from expected.tsv"; diff "$tmp.want" "$tmp.all" | head; fi
-rm -f "$tmp.in" "$tmp.want" "$tmp.got" "$tmp.err" "$tmp.all"
-echo "peer conformance (bregs, backtrack): $pass passed, $fail failed"
+# the queue strategy keeps every path: it agrees on 18 lines, parses the
+# garden path (line 1) and reports a longer furthest trace on line 17
+"$RVG" --syntax-only --grammar "$PEER/bregs.syn" --lexicon "$PEER/bregs.lex" \
+  --strategy queue < "$tmp.in" > "$tmp.q" 2>/dev/null
+d=$(diff "$tmp.want" "$tmp.q" | grep -c "^[0-9]")
+l1=$(sed -n 1p "$tmp.q"); l17=$(sed -n 17p "$tmp.q")
+case "$l1" in "parse succeeds: NP:DET:the NOUN:horse storeRel:REDRELC:PASSIVE:V:raced"*) ok1=1;; *) ok1=0;; esac
+case "$l17" in "Parse fails at: "*) ok17=1;; *) ok17=0;; esac
+if [ "$d" = 2 ] && [ "$ok1" = 1 ] && [ "$ok17" = 1 ]; then pass=$((pass+1)); else
+  fail=$((fail+1)); echo "conformance: queue strategy differs from the reference beyond lines 1 and 17"; diff "$tmp.want" "$tmp.q"; fi
+rm -f "$tmp.in" "$tmp.want" "$tmp.got" "$tmp.err" "$tmp.all" "$tmp.q"
+echo "peer conformance (bregs: 20 lines backtrack, sentin files, queue): $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
