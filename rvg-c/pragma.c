@@ -379,9 +379,14 @@ static int denote(rvg_pragma *d, const form *F, int k, const rvg_world *w, ref *
   if (r->n == 0) {
     out->kind = RVG_P_ERROR;
     const char *t = x->text;
+    char mod[200] = "";
     if (!strncmp(t, "the ", 4)) t += 4;
     else if (!strncmp(t, "a ", 2)) t += 2;
-    snprintf(out->text, sizeof out->text, "I don't see any %s.", t);
+    if (x->relprep[0] && x->relnp >= 0)
+      snprintf(mod, sizeof mod, " %s %s", x->relprep, F->n[x->relnp].text);
+    else if (x->relcolour[0] || x->relsize[0])
+      snprintf(mod, sizeof mod, " that is %s", x->relcolour[0] ? x->relcolour : x->relsize);
+    snprintf(out->text, sizeof out->text, "I don't see any %s%s.", t, mod);
     return -1;
   }
   if (x->plural || x->many) { r->kind = D_SET; return 0; }
@@ -501,6 +506,20 @@ static void insert_dims(const char *shape, const char *size, double dim[3])
   else { dim[0] = dim[1] = dim[2] = s; }
 }
 
+/* "the top of X" is "on X": fold "to/on the top" + "of X" into "on X". */
+static void fold_top_of(form *F)
+{
+  for (int i = 0; i + 1 < F->np_; i++) {
+    pp *x = &F->p[i], *y = &F->p[i + 1];
+    if (x->np >= 0 && !strcmp(F->n[x->np].kind, "top") && !strcmp(y->prep, "of") && y->np >= 0) {
+      strcpy(x->prep, "on");
+      x->np = y->np;
+      memmove(F->p + i + 1, F->p + i + 2, sizeof(pp) * (size_t)(F->np_ - i - 2));
+      F->np_--;
+    }
+  }
+}
+
 static void interpret_command(rvg_pragma *d, form *F, const rvg_world *w, rvg_interp *out)
 {
   char a[32], b[32], c[32], l[64], n[32];
@@ -508,6 +527,7 @@ static void interpret_command(rvg_pragma *d, form *F, const rvg_world *w, rvg_in
   const char *t = F->task;
   int obj = F->obj;
   out->kind = RVG_P_ERROR;
+  fold_top_of(F);
   if (!strcmp(t, "quit")) { out->kind = RVG_P_QUIT; snprintf(out->text, sizeof out->text, "Goodbye."); return; }
   if (!strcmp(t, "help")) { goal(out, "help", 0, 0, 0, 0); return; }
   if (!strcmp(t, "initialize")) { goal(out, "initialize", 0, 0, 0, 0); return; }
@@ -726,6 +746,7 @@ static void answer(rvg_interp *out, const char *fmt, const char *a, const char *
 
 static const char *support(const rvg_world *w, const rvg_object *o, char *buf, size_t size)
 {
+  if (!strcmp(w->holding, o->name)) return "in the gripper";
   if (rvg_world_on_table(o)) return "on the table";
   for (int i = 0; i < w->n; i++)
     if (rvg_world_on(o, &w->obj[i])) { snprintf(buf, size, "on %s", w->obj[i].name); return buf; }
