@@ -44,11 +44,19 @@ run_text(Text, Quiet, Result) :-
     catch(term_string(Goal, Text), E, true),
     (   nonvar(E)
     ->  message_to_string(E, Msg), string_concat("error:", Msg, Result)
+    ;   leaves_prolog(Goal)
+    ->  Result = "error:halt and exitsys would end rvg; say quit"
     ;   Quiet == true
     ->  with_output_to(string(_), call_goal(Goal, Result))
     ;   call_goal(Goal, Result)
     ),
     flush_output(user_output).
+
+%   halt/0,1 and exitsys/0 would end the embedding process from inside a
+%   query; they are refused (the shell's "quit" leaves cleanly).
+leaves_prolog(Goal) :-
+    sub_term(T, Goal), nonvar(T),
+    ( T == halt ; T = halt(_) ; T == exitsys ), !.
 
 call_goal(Goal, Result) :-
     catch(( planner:Goal -> R = ok ; R = failed ), E, R = error(E)),

@@ -181,6 +181,18 @@ static int run_sentence(session *S, const char *line)
 {
   rvg_sentence s;
   if (strspn(line, " \t\r\n") == strlen(line)) return 0;
+  const char *t = line + strspn(line, " \t");
+  if (!strncmp(t, "?-", 2)) {          /* a Prolog goal for the planner */
+    char goal[4096], why[512];
+    snprintf(goal, sizeof goal, "%s", t + 2);
+    size_t n = strlen(goal);
+    while (n && (goal[n - 1] == ' ' || goal[n - 1] == '.' || goal[n - 1] == '\n')) goal[--n] = '\0';
+    int k = rvg_plan_call(goal, 0, why, sizeof why);
+    if (k == 1) printf("yes\n");
+    else if (k == 0) printf("no%s%s\n", why[0] ? ": " : "", why);
+    else printf("Prolog error: %s\n", why);
+    return k == 1 ? 0 : -1;
+  }
   if (rvg_sentence_split(&s, S->x, line) < 0) { printf("out of memory\n"); return -1; }
   S->p.trace = S->o->trace ? stdout : NULL;
   int st = rvg_parse_run(&S->p, &s);

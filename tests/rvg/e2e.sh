@@ -50,6 +50,20 @@ for s in "put part1 on part9" "fly to the moon" "pick up the cube" "stack part1 
   if [ "$rc" = 1 ] && [ -s "$tmp.out" ]; then pass=$((pass+1)); else
     fail=$((fail+1)); echo "e2e FAILED: '$s' should fail with status 1 and a message (rc=$rc)"; cat "$tmp.out"; fi
 done
+# 6b. Prolog errors from the planner come back as messages, never a crash,
+#     a debugger prompt or an exit; the shell goes on with the next sentence.
+"$RVG" --quiet -c "?- throw(oops)" -c "?- foo(" -c "?- atom_length(X, Y)" -c "?- halt" \
+  -c "?- loc(part1, [5,5,0], _)" -c "where is part1?" > "$tmp.out" 2>&1; rc=$?
+cat > "$tmp.want" <<'W'
+Prolog error: Unknown message: oops
+Prolog error: Syntax error: Unexpected end of clause
+Prolog error: atom_length/2: Arguments are not sufficiently instantiated
+Prolog error: halt and exitsys would end rvg; say quit
+yes
+part1 is at [5,5,0], on the table.
+W
+check "Prolog errors are messages" "$tmp.want" "$tmp.out"
+[ "$rc" = 1 ] && pass=$((pass+1)) || { fail=$((fail+1)); echo "e2e FAILED: status after Prolog errors was $rc, not 1"; }
 # 7. Sentences on standard input, the shell without a terminal.
 printf '%s\n' "move the arm to 5 5 5" "where is the arm?" | "$RVG" --quiet > "$tmp.out" 2>&1
 printf '%s\n' "The arm is at [5,5,5]." > "$tmp.want"
