@@ -158,6 +158,24 @@ e of          cat #PREP attr prep of
 class number  cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q NUMBER
 class coord   cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q COORD
 class name    cat NP NAME
+% number words: attr value is what Pragma reads
+e two         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 2
+e three       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 3
+e four        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 4
+e five        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 5
+e six         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 6
+e seven       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 7
+e eight       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 8
+e nine        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 9
+e ten         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 10
+e zero        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 0
+e fifteen     cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 15
+e thirty      cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 30
+e forty_five  cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 45
+e sixty       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 60
+e ninety      cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 90
+e one_hundred_eighty cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 180
+e half        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 0.5
 e degree      cat UNIT morph noun attr unit degree
 e inch        cat UNIT attr unit inch
 e inches      cat UNIT attr unit inch

@@ -253,7 +253,8 @@ static void read_form(const rvg_clause *c, form *F)
       double v[3] = { 0, 0, 0 }, num = 0;
       int isloc = !strcmp(r, "loc");
       if (!fr->n) continue;
-      if (isloc) parse_loc(fr->w[0].tok, v); else num = atof(fr->w[0].tok);
+      if (isloc) parse_loc(fr->w[0].tok, v);
+      else num = *attr(&fr->w[0], "value") ? atof(attr(&fr->w[0], "value")) : atof(fr->w[0].tok);
       if (inrel >= 0 && relpending) {
         if (isloc) { F->n[inrel].hasrelloc = 1; memcpy(F->n[inrel].relloc, v, sizeof v); }
         relpending = 0;

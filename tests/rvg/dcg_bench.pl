@@ -70,6 +70,8 @@ complement --> number, unit.
 complement --> coord.
 pobj --> np ; number, unit ; coord.
 number --> [N], { atom(N), atom_number(N, _) }.
+number --> [N], { memberchk(N, [two,three,four,five,six,seven,eight,nine,ten,zero,fifteen,thirty,
+    forty_five,sixty,ninety,one_hundred_eighty,half]) }.
 coord --> [C], { atom(C), sub_atom(C, 0, 1, _, '[') }.
 unit --> [U], { unit(U) } ; [].
 
