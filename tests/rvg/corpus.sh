@@ -5,13 +5,15 @@
 # "goal: " and "answer: " prefixes are dropped.
 # usage: corpus.sh RVG [STRATEGY]       (run from rvg-c/)
 RVG=${1:-./rvg}
+case "$RVG" in /*) ;; *) RVG="$(pwd)/$RVG" ;; esac
 STRAT=${2:-queue}
 DIR=$(cd "$(dirname "$0")" && pwd)
 tmp=${TMPDIR:-/tmp}/rvg-corpus.$$
 grep -v '^#' "$DIR/corpus.tsv" | grep -v '^$' > "$tmp.tsv"
 set --
 while IFS='	' read -r s want; do set -- "$@" -c "$s"; done < "$tmp.tsv"
-"$RVG" --strategy "$STRAT" --reset --quiet --goals --echo "$@" > "$tmp.out" 2>&1
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/rvg-corpus-work.XXXXXX")
+( cd "$WORK" && "$RVG" --strategy "$STRAT" --reset --quiet --goals --echo "$@" ) > "$tmp.out" 2>&1  # MOVES.MIC lands in WORK
 awk -v tsv="$tmp.tsv" '
   function flush() { if (n) { got[n] = cur } }
   BEGIN { FS = "\t"; while ((getline line < tsv) > 0) { split(line, f, "\t"); m++; sent[m] = f[1]; want[m] = f[2] } }
@@ -27,5 +29,5 @@ awk -v tsv="$tmp.tsv" '
     exit fail > 0
   }' strat="$STRAT" "$tmp.out"
 st=$?
-rm -f "$tmp.tsv" "$tmp.out"
+rm -f "$tmp.tsv" "$tmp.out"; rm -rf "$WORK"
 exit $st

@@ -2,8 +2,11 @@
 # End-to-end: English in, the planner's final world out, through the
 # embedded SWI-Prolog.  usage: e2e.sh RVG   (run from rvg-c/)
 RVG=${1:-./rvg}
+case "$RVG" in /*) ;; *) RVG="$(pwd)/$RVG" ;; esac
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 pass=0; fail=0
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/rvg-e2e-work.XXXXXX")
+cd "$WORK" || exit 2   # MOVES.MIC and other planner files land here
 tmp=${TMPDIR:-/tmp}/rvg-e2e.$$
 check() {   # name, expected file, actual file
   if diff -u "$2" "$3" > "$tmp.diff"; then pass=$((pass+1)); else
@@ -107,6 +110,7 @@ else
   echo "e2e: calc/tmsim not built, --port test skipped"
 fi
 rm -f "$tmp".*
+cd / && rm -rf "$WORK"
 echo "rvg end-to-end: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
