@@ -51,7 +51,7 @@ test-prolog:
 
 # `make run`: tmsim on a pseudo-terminal, and the English shell on it.
 # Without the shell (not built), the planner's Prolog toplevel.
-TMSIM_SPEED ?= 0.25
+TMSIM_SPEED ?= 0.1
 run: all
 	@if [ -x rvg-c/rvg ] && [ -x calc/tmsim ]; then \
 	  d=$$(mktemp -d); \
