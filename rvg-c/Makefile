@@ -65,12 +65,12 @@ bench: bench_rvg
 	@rm -f bench.out bench-tokens.txt
 
 fuzz_load: fuzz_load.c $(CORE) $(HDRS)
-	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -o $@ fuzz_load.c $(CORE) -lm
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_load.c $(CORE) -lm
 
 # Seeds: the robot grammar+lexicon, the peer pair if present, and small
 # hand-made files; FUZZ_TIME bounds the run (seconds).
 fuzz_sent: fuzz_sent.c $(CORE) world.c pragma.c $(HDRS)
-	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -o $@ fuzz_sent.c $(CORE) world.c pragma.c -lm
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_sent.c $(CORE) world.c pragma.c -lm
 
 fuzz: fuzz_load fuzz_sent
 	mkdir -p fuzz-corpus fuzz-sent-corpus

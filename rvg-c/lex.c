@@ -385,7 +385,7 @@ static int try_stem(const rvg_lexicon *x, const char *w, size_t cut,
   char stem[64];
   if (n <= cut + 1 || n - cut + strlen(add) >= sizeof stem) return 0;
   memcpy(stem, w, n - cut);
-  strcpy(stem + n - cut, add);
+  strcpy(stem + (n - cut), add);
   if (!collect(x, stem, m, out)) return 0;
   snprintf(out->stem, sizeof out->stem, "%s", stem);
   snprintf(out->suffix, sizeof out->suffix, "%s", suffix);
@@ -395,7 +395,7 @@ static int try_stem(const rvg_lexicon *x, const char *w, size_t cut,
 static int ends(const char *w, const char *suf)
 {
   size_t n = strlen(w), k = strlen(suf);
-  return n > k && strcmp(w + n - k, suf) == 0;
+  return n > k && strcmp(w + (n - k), suf) == 0;
 }
 
 int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)

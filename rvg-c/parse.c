@@ -434,7 +434,7 @@ static int load_list(rvg_parser *p, const rvg_sentence *s, bstate *st)
   const rvg_entry *e = &p->x->e[s->lk[st->word].idx[st->entry]];
   st->list = arena_alloc(p->arena, sizeof(int) * (size_t)(e->nprod + 1));
   if (!st->list) return -1;
-  memcpy(st->list, e->prod, sizeof(int) * (size_t)e->nprod);
+  if (e->nprod) memcpy(st->list, e->prod, sizeof(int) * (size_t)e->nprod);
   st->nlist = e->nprod;
   st->scan = 0;
   return 0;
@@ -447,7 +447,7 @@ static int copy_state(rvg_parser *p, bstate *dst, const bstate *src)
   dst->vec = vdup(p, src->vec, nw);
   dst->list = arena_alloc(p->arena, sizeof(int) * (size_t)(src->nlist + 1));
   if (!dst->vec || !dst->list) return -1;
-  memcpy(dst->list, src->list, sizeof(int) * (size_t)src->nlist);
+  if (src->nlist) memcpy(dst->list, src->list, sizeof(int) * (size_t)src->nlist);
   return 0;
 }
 
@@ -680,7 +680,7 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
     y.nleft = 0;
     unsigned char *l2 = arena_alloc(p->arena, (size_t)e->nprod + 1);
     if (!y.vec || !y.stm || !l2) return -1;
-    memcpy(l2, left, (size_t)e->nprod);
+    if (e->nprod) memcpy(l2, left, (size_t)e->nprod);
     l2[i] = 0;
     int lexed = 0;
     for (int k = 0; k < q->nact && !lexed; k++) {

@@ -203,6 +203,35 @@ static void parse_both(void **st)
   rvg_syn_free(g);
 }
 
+/* Edge cases fuzzing found: an entry with no productions, long words. */
+static void fuzz_regressions(void **st)
+{
+  (void)st;
+  char err[256], out[512];
+  rvg_grammar *g = rvg_syn_parse("mini.syn", mini_syn, strlen(mini_syn), err, sizeof err);
+  const char *lx = "entries\ne x cat\ne the cat NP DET\n";
+  rvg_lexicon *x = rvg_lex_parse(g, "t.lex", lx, strlen(lx), err, sizeof err);
+  assert_non_null(x);
+  for (int strat = 0; strat < 2; strat++) {
+    rvg_parser p;
+    rvg_sentence s;
+    rvg_parse_init(&p, g, x, strat);
+    rvg_sentence_split(&s, x, "x the x");
+    assert_int_equal(rvg_parse_run(&p, &s), RVG_FAIL);
+    rvg_parse_result(&p, &s, out, sizeof out);
+    assert_string_equal(out, "Parse fails at: ");
+    rvg_sentence_free(&s);
+    rvg_parse_free(&p);
+  }
+  rvg_lookup lk;
+  char longw[100];
+  memset(longw, 'a', 70);
+  strcpy(longw + 70, "ing");
+  assert_int_equal(rvg_lex_lookup(x, longw, &lk), 0);
+  rvg_lex_free(x);
+  rvg_syn_free(g);
+}
+
 /* ------------------------------------------------- the robot language */
 
 static rvg_grammar *RG;
@@ -425,6 +454,7 @@ int main(void)
     cmocka_unit_test(lex_errors),
     cmocka_unit_test(parse_both),
     cmocka_unit_test(world_read),
+    cmocka_unit_test(fuzz_regressions),
   };
   const struct CMUnitTest robot[] = {
     cmocka_unit_test(morphology),
