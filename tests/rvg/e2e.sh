@@ -47,6 +47,21 @@ check "insert/attributes/remove" "$tmp.want" "$tmp.out"
 "$RVG" --quiet -c "put the red block on the green one" -c "what is on part2?" -c "is part1 on part2?" > "$tmp.out" 2>&1
 printf '%s\n' "part1 is on part2." "Yes." > "$tmp.want"
 check "putOn by description" "$tmp.want" "$tmp.out"
+# 5b. A dialogue on Appendix F's stack: descriptions with "on", "it", and
+#     the planner's own clearing of part3's top reflected in the answers.
+"$RVG" --world "$ROOT/tests/worlds/appendix_f.pl" --quiet --goals -c "what is on part1?" \
+  -c "which parts are on part3?" -c "pick up the block on part1" -c "what is the gripper holding?" \
+  -c "is there a cube under part2?" -c "put it at 6 0 0" -c "where is the green cube?" > "$tmp.out" 2>&1
+cat > "$tmp.want" <<'W'
+answer: part3 is on part1.
+answer: part2.
+goal: fetch(part3)
+answer: The gripper is holding part3.
+answer: No.
+goal: placeAt([6,0,0])
+answer: part2 is at [2,5,0], on the table.
+W
+check "dialogue on Appendix F's stack" "$tmp.want" "$tmp.out"
 # 6. Failures give messages and a non-zero status, never a crash.
 for s in "put part1 on part9" "fly to the moon" "pick up the cube" "stack part1 on part1 on part2" "put the red green block on part3"; do
   "$RVG" --quiet -c "$s" > "$tmp.out" 2>&1; rc=$?
