@@ -49,6 +49,14 @@ console_listener(rotated(D, Held, _, _)) :-
     (   Held == nothing -> true
     ;   say("Object in gripper (~w), also rotated.", [Held])
     ).
+console_listener(task_failed(R, Undone)) :- !,
+    format("Task failed: ~w.~n", [R]),
+    (   Undone == []
+    ->  true
+    ;   maplist(goal_text, Undone, Ts),
+        atomic_list_concat(Ts, ', ', U),
+        format("Left undone: ~w.~n", [U])
+    ).
 console_listener(_).
 
 say(F, As) :-

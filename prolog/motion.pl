@@ -21,7 +21,7 @@
       opened(From, To)               the gripper opened (MIC `open`)
       gripped(From, To, Width)       the gripper closed on Width (MIC `grip`)
       rotated(Degrees, Held, From, To)
-      log_started(File)              saveMoves began logging at the arm's point
+      task_failed(Reason, Undone)    a user task failed; Undone: subtasks not done
 */
 
 :- module(motion,
@@ -29,7 +29,8 @@
             motion_remove_listener/1,     % +Id
             motion_notify/1,              % +Event
             motion_set_actuator/1,        % :Goal or none
-            motion_actuate/4              % +From, +To, +Speed, -Outcome
+            motion_actuate/4,             % +From, +To, +Speed, -Outcome
+            exception_text/2              % +Exception, -Text
           ]).
 
 :- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:).
@@ -79,6 +80,7 @@ motion_actuate(From, To, Speed, Outcome) :-
     ;   Outcome = ok
     ).
 
+%!  exception_text(+E, -Text) is det.  One line for an exception.
 exception_text(error(robot(Msg), _), Msg) :- !.
 exception_text(E, Text) :-
     format(atom(Text), "~q", [E]).

@@ -211,23 +211,7 @@ run_user_task(Goal, Body) :-
 
 report_failure(R, Undone) :-
     retractall(last_failure_(_)), assertz(last_failure_(R)),
-    format("Task failed: ~w.~n", [R]),
-    (   Undone == []
-    ->  true
-    ;   maplist(goal_text, Undone, Ts),
-        atomic_list_concat(Ts, ', ', U),
-        format("Left undone: ~w.~n", [U])
-    ).
-
-goal_text(G, T) :-
-    (   compound(G)
-    ->  compound_name_arguments(G, N, As),
-        maplist(display_arg, As, Ds),
-        maplist([D, X]>>format(atom(X), "~w", [D]), Ds, Xs),
-        atomic_list_concat(Xs, ', ', Inner),
-        format(atom(T), "~w(~w)", [N, Inner])
-    ;   format(atom(T), "~w", [G])
-    ).
+    motion_notify(task_failed(R, Undone)).
 
 %!  run_steps(+Steps) is det.
 %
@@ -972,10 +956,11 @@ insert_(O, L0, F) :-
     say("~w inserted at ~w.", [O, L]).
 
 speed(N) :-
-    (   integer(N), between(0, 15, N)
-    ->  set_setting(speed, N)
-    ;   format("Task failed: speed must be an integer 0..15, not ~q.~n", [N]), fail
-    ).
+    user_task(speed(N),
+              (   integer(N), between(0, 15, N)
+              ->  set_setting(speed, N)
+              ;   fail_task("speed must be an integer 0..15, not ~w", [N])
+              )).
 
 traceMoves(yes) :- !, console_set_trace(true), format("Move trace *ENABLED*.~n").
 traceMoves(no) :- !, console_set_trace(false), format("Move trace *DISABLED*.~n").
@@ -1008,22 +993,7 @@ robotPort(P) :-
 %   yes: open the port (robotPort/1, else $TEACHMOVER_PORT), read where
 %   the arm is, and from then on move it through CALC.  no: plan offline.
 connected(yes) :- !,
-    (   robot_loaded
-    ->  true
-    ;   format("Task failed: CALC is not available (build calc/calc.so with make).~n"), fail
-    ),
-    (   setting(port, Port) -> true
-    ;   getenv('TEACHMOVER_PORT', Port) -> true
-    ;   format("Task failed: no robot port: use robotPort(Path) or set TEACHMOVER_PORT.~n"), fail
-    ),
-    catch(( robot:robot_connect(Port), robot:robot_read(Pt) ), E,
-          ( motion:exception_text(E, T),
-            format("Task failed: cannot connect to ~w: ~w.~n", [Port, T]), fail )),
-    Pt = p(X,Y,Z,P,R,G),
-    cw(W0), world_set_arm(W0, [X,Y,Z], [P,R,G], W), set_world(W),
-    motion_set_actuator(robot_actuate),
-    set_setting(connected, yes),
-    say("Connected to the TeachMover on ~w; the arm is at ~w.", [Port, [X,Y,Z]]).
+    user_task(connected(yes), connect_).
 connected(no) :- !,
     (   setting_value(connected, yes) -> catch(robot:robot_disconnect, _, true) ; true ),
     motion_set_actuator(none),
@@ -1031,6 +1001,22 @@ connected(no) :- !,
     format("Robot disconnected: planning offline.~n").
 connected(X) :- domain_error(yes_or_no, X).
 
+connect_ :-
+    (   robot_loaded -> true
+    ;   fail_task("CALC is not available (build calc/calc.so with make)", [])
+    ),
+    (   setting(port, Port) -> true
+    ;   getenv('TEACHMOVER_PORT', Port) -> true
+    ;   fail_task("no robot port: use robotPort(Path) or set TEACHMOVER_PORT", [])
+    ),
+    catch(( robot:robot_connect(Port), robot:robot_read(Pt) ), E,
+          ( exception_text(E, T),
+            fail_task("cannot connect to ~w: ~w", [Port, T]) )),
+    Pt = p(X,Y,Z,P,R,G),
+    cw(W0), world_set_arm(W0, [X,Y,Z], [P,R,G], W), set_world(W),
+    motion_set_actuator(robot_actuate),
+    set_setting(connected, yes),
+    say("Connected to the TeachMover on ~w; the arm is at ~w.", [Port, [X,Y,Z]]).
 robot_actuate(From, To, Speed, Outcome) :-
     robot:robot_move(From, To, Speed, Outcome).
 
@@ -1049,14 +1035,14 @@ initialize :-
 %   Loads a world file (worldfile.pl); a bad file is refused with its
 %   file and line, and the current world stays.
 initialize(File) :-
-    (   worldfile_load(File, W)
-    ->  set_world(W),
-        retractall(motionCommand(_,_,_)),
-        format("World loaded from ~w.~n~n", [File]),
-        world
-    ;   format("Task failed: the world file ~w was refused; the world is unchanged.~n", [File]),
-        fail
-    ).
+    user_task(initialize(File),
+              (   worldfile_load(File, W)
+              ->  set_world(W),
+                  retractall(motionCommand(_,_,_)),
+                  say("World loaded from ~w.", [File]), say("", []),
+                  world
+              ;   fail_task("the world file ~w was refused; the world is unchanged", [File])
+              )).
 
 announce :-
     console_banner,

@@ -12,7 +12,8 @@
             list_text/2,                  % +Numbers, -Atom   "[8,0,0]"
             display_arg/2,                % +Term, -Display
             fixed2/2,                     % +Number, -Atom   "8.00"
-            goal_header_text/2            % +Goal, -Atom
+            goal_header_text/2,           % +Goal, -Atom
+            goal_text/2                   % +Goal, -Atom   "putOn(part2, part3)"
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
@@ -79,4 +80,17 @@ capitalise(A, T) :-
     (   sub_atom(A, 0, 1, _, C), sub_atom(A, 1, _, 0, Rest)
     ->  upcase_atom(C, UC), atom_concat(UC, Rest, T)
     ;   T = A
+    ).
+
+%!  goal_text(+Goal, -Text) is det.
+%
+%   A subtask as a user would type it, numbers as the thesis prints them.
+goal_text(G, T) :-
+    (   compound(G)
+    ->  compound_name_arguments(G, N, As),
+        maplist(display_arg, As, Ds),
+        maplist([D, X]>>format(atom(X), "~w", [D]), Ds, Xs),
+        atomic_list_concat(Xs, ', ', Inner),
+        format(atom(T), "~w(~w)", [N, Inner])
+    ;   format(atom(T), "~w", [G])
     ).
