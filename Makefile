@@ -49,17 +49,12 @@ test: all
 test-prolog:
 	$(SWIPL) --on-error=status -q -g main -t halt tests/prolog/run.pl
 
-# `make run`: tmsim on a pseudo-terminal, and the English shell on it.
-# Without the shell (not built), the planner's Prolog toplevel.
+# `make run`: tmsim on a pseudo-terminal, and the English shell on it
+# (tests/rvg/run-shell.sh).  Without the shell, the planner's toplevel.
 TMSIM_SPEED ?= 0.1
 run: all
 	@if [ -x rvg-c/rvg ] && [ -x calc/tmsim ]; then \
-	  d=$$(mktemp -d); \
-	  calc/tmsim --link $$d/teachmover --log $$d/tmsim.log --speed-factor $(TMSIM_SPEED) >$$d/tmsim.out 2>&1 & \
-	  pid=$$!; trap 'kill $$pid 2>/dev/null; rm -rf '"$$d" EXIT INT TERM; \
-	  i=0; while [ ! -e $$d/teachmover ] && [ $$i -lt 50 ]; do sleep 0.1; i=$$((i+1)); done; \
-	  echo "tmsim, a simulated TeachMover, is on $$d/teachmover (log: $$d/tmsim.log)"; \
-	  rvg-c/rvg --port $$d/teachmover; \
+	  TMSIM_SPEED=$(TMSIM_SPEED) sh tests/rvg/run-shell.sh; \
 	else $(SWIPL) prolog/planner.pl; fi
 
 bench: all

@@ -2,9 +2,10 @@
 # Start tmsim (CALC's TeachMover simulator) on a private pty link and the
 # rvg English shell connected to it; tmsim is stopped (by its pid) when
 # the shell ends.  For the top-level `make run`.  Extra arguments go to rvg.
+# TMSIM_SPEED scales the arm's motion time (default 0.1: ten times faster).
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/rvg-run.XXXXXX")
-"$ROOT/calc/tmsim" --link "$TMP/tty" --log "$TMP/tmsim.log" --quiet > "$TMP/tmsim.out" 2>&1 &
+"$ROOT/calc/tmsim" --link "$TMP/tty" --log "$TMP/tmsim.log" --speed-factor "${TMSIM_SPEED:-0.1}" --quiet > "$TMP/tmsim.out" 2>&1 &
 TPID=$!
 trap 'kill "$TPID" 2>/dev/null; rm -rf "$TMP"' EXIT
 trap 'exit 2' INT TERM
