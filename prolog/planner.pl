@@ -254,6 +254,14 @@ location_arg(L0, L) :-
 distinct(A, B) :-
     (   A == B -> fail_task("~w cannot be used with itself", [A]) ; true ).
 
+%!  part_reachable(+Object) is det.  The arm can get at Object where it is.
+part_reachable(O) :-
+    loc(O, L, _),
+    (   catch(reachable(L), planner_failure(R, _), true), nonvar(R)
+    ->  fail_task("~w cannot be fetched where it is: ~w", [O, R])
+    ;   true
+    ).
+
 %!  reachable(+Loc) is det.
 %
 %   The destination and the safe point above it are within the arm's
@@ -807,6 +815,7 @@ stack_(A, B, C, L0) :-
     maplist(object_arg, [A,B,C]),
     location_arg(L0, L),
     reachable(L),
+    maplist(part_reachable, [A,B,C]),
     maplist(feat, [A,B,C], [[_,_,HA],[_,_,HB],[_,_,HC]]),
     L = [X,Y,Z], Top is Z + HA + HB + HC,
     reachable([X,Y,Top]),
@@ -829,6 +838,7 @@ assemble_(A, B, L0) :-
     object_arg(A), object_arg(B), distinct(A, B),
     location_arg(L0, L),
     reachable(L),
+    maplist(part_reachable, [A,B]),
     say("Assembling ~w and ~w at ~w.", [A, B, L]),
     comment("MAIN TASK: Assemble ~w TO ~w", [A, B]),
     setup_call_cleanup(
@@ -841,13 +851,13 @@ putOn(A, B) :-
     user_task(putOn(A,B),
               ( object_arg(A), object_arg(B), distinct(A, B),
                 loc(B, [X,Y,Z], _), feat(B, [_,_,HB]), feat(A, [_,_,HA]),
-                T is Z + HB + HA, reachable([X,Y,T]),
+                T is Z + HB + HA, reachable([X,Y,T]), part_reachable(A),
                 putOn_(A, B) )).
 
 fetchFromTo(A, L0) :-
     user_task(fetchFromTo(A,L0),
               ( object_arg(A), location_arg(L0, L), reachable(L),
-                loc(A, LA, _), reachable(LA),
+                part_reachable(A),
                 fetchFromTo_(A, dest(L), task) )).
 
 mate(A, B) :-
@@ -857,7 +867,7 @@ fasten(A, B) :-
     user_task(fasten(A,B), ( object_arg(A), object_arg(B), distinct(A, B), fasten_(A, B) )).
 
 fetch(O) :-
-    user_task(fetch(O), ( object_arg(O), loc(O, L, _), reachable(L), fetch_(O) )).
+    user_task(fetch(O), ( object_arg(O), part_reachable(O), fetch_(O) )).
 
 placeAt(L0) :-
     user_task(placeAt(L0), ( location_arg(L0, L), reachable(L), placeAt_(L, task) )).

@@ -256,4 +256,11 @@ test(unclear_answers_are_asked_again) :-
                          "  Want to clear the top of part3 (y or n)? yes"|_], Out)),
     assertion(memberchk("part3 is located at: [8,0,0], oriented: [-90,0,2],", Out)).
 
+test(a_part_out_of_reach_is_refused_before_moving, [setup(reset_planner)]) :-
+    capture(insert(far, [14,0,0], [1,1,1]), _),
+    with_recorder(capture(\+ assemble(far, part2, [8,0,0]), Out)),
+    motions(0),
+    Out = [Line],
+    assertion(sub_string(Line, 0, _, _, "Task failed: far cannot be fetched where it is: [14,0,")).
+
 :- end_tests(planner).
