@@ -162,6 +162,8 @@ put_attr(K, V, obj(N,L,O,F,As0), obj(N,L,O,F,As)) :-
 del_attr(K, obj(N,L,O,F,As0), obj(N,L,O,F,As)) :-
     exclude([K1-_]>>(K1 == K), As0, As).
 
+%!  last_failure(-Reason) is semidet.  Why the last user task failed;
+%   fails when it succeeded.
 last_failure(R) :- last_failure_(R).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
@@ -198,6 +200,7 @@ user_task(Goal, Body) :-
     ).
 
 run_user_task(Goal, Body) :-
+    retractall(last_failure_(_)),
     motion_notify(task_started(Goal)),
     catch(( once(Body) -> Ok = true ; Ok = false ),
           planner_failure(R, Undone),
