@@ -164,12 +164,16 @@ static int run_clause(session *S, const rvg_clause *c)
       int k = rvg_plan_call(r->goal[i], quiet, why, sizeof why);
       if (k != 1) {
         if (k < 0) printf("Planner error in %s: %s\n", r->goal[i], why);
+        else if (!quiet) printf("I could not do %s.\n", r->goal[i]);  /* the planner said why */
         else printf("I could not do %s%s%s\n", r->goal[i], why[0] ? ": " : ".", why);
         rc = -1;
         break;
       }
     }
-    if (rc == 0) rvg_pragma_done(&S->d, r);
+    if (rc == 0) {
+      if (r->ngoal > 0 && !S->o->goals && !S->o->quiet) printf("OK.\n");   /* as SHRDLU answers a command */
+      rvg_pragma_done(&S->d, r);
+    }
     break;
   }
   free(r);

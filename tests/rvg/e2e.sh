@@ -124,6 +124,15 @@ if [ -x "$ROOT/calc/tmsim" ] && [ -f "$ROOT/prolog/robot.pl" ]; then
 else
   echo "e2e: calc/tmsim not built, --port test skipped"
 fi
+# 9. Without --quiet: a command that prints nothing itself is answered "OK."
+#    (as SHRDLU does), and a failed task's reason is said once, by the planner.
+"$RVG" -c "rotate the gripper 90 degrees" > "$tmp.out" 2>&1
+printf '%s\n' "OK." > "$tmp.want"
+check "a silent command is answered OK." "$tmp.want" "$tmp.out"
+"$RVG" -c "stack part1 on part2 on part1 at 3 3 0" > "$tmp.out" 2>&1
+printf '%s\n' "Task failed: part1 and part2 and part1 are not unique! Aborting." \
+  "I could not do stack(part1,part2,part1,[3,3,0])." > "$tmp.want"
+check "a failure is explained once" "$tmp.want" "$tmp.out"
 rm -f "$tmp".*
 cd / && rm -rf "$WORK"
 echo "rvg end-to-end: $pass passed, $fail failed"
