@@ -38,10 +38,16 @@ deps-fuzz: deps
 	@$(MAKE) --no-print-directory deps DEB_PKGS="$(DEB_FUZZ)"
 
 # Every suite runs even when an earlier one fails; the status is the worst.
+# After each suite, /dev/null must still be a character device: a suite
+# that replaced it (a writer renamed a file over it) is named and the run
+# stops there, since every later suite would read a file for end-of-file.
 test: all
 	@st=0; \
+	sh tests/no_device_outputs.sh || st=1; \
 	$(MAKE) --no-print-directory test-prolog || st=1; \
-	for p in $(PARTS); do $(MAKE) -C $$p test || st=1; done; \
+	sh tests/devnull.sh "planner (tests/prolog)" || exit 1; \
+	for p in $(PARTS); do $(MAKE) -C $$p test || st=1; \
+	  sh tests/devnull.sh "$$p" || exit 1; done; \
 	if [ $$st = 0 ]; then echo "make test: all suites passed"; \
 	else echo "make test: FAILED (see above)"; fi; \
 	exit $$st

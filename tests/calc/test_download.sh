@@ -27,7 +27,7 @@ same "$(regs d)" "$("$CALC" ik 8 0 5 -90 90 3)" "and ends on the counts of [8,0,
 
 # the progress bar, on a terminal (script(1) gives micc a pty)
 if command -v script >/dev/null; then
-    script -qec "$MICC --download $TMP/d -l $TMP/c.lst -o $TMP/c.opc $GOLD/appendix_c.mic" /dev/null >"$TMP/tty.out" 2>&1
+    script -qec "$MICC --download $TMP/d -l $TMP/c.lst -o $TMP/c.opc $GOLD/appendix_c.mic" "$TMP/typescript" >"$TMP/tty.out" 2>&1
     grep -q "writing *\[#*\] 126/126" "$TMP/tty.out" && grep -q "verified *\[#*\] 126/126" "$TMP/tty.out"
     check "a progress bar on a terminal (writing, verified)" [ $? -eq 0 ]
 else

@@ -104,8 +104,16 @@ check "names: moves.mic -> moves.opc" [ -f "$T/u/moves.opc" ]
 cp "$GOLD/appendix_c.mic" "$T/u/prog"
 (cd "$T/u" && "$MICC" prog 2>/dev/null)
 check "names: prog -> prog.opc" [ -f "$T/u/prog.opc" ]
-"$MICC" -l /dev/null -o - "$T/u/moves.mic" 2>/dev/null > "$T/u/stdout.opc"
+"$MICC" -l "$T/u/stdout.lst" -o - "$T/u/moves.mic" 2>/dev/null > "$T/u/stdout.opc"
 check "names: -o - writes stdout" cmp -s "$GOLD/appendix_e.opc" "$T/u/stdout.opc"
+check "names: -o - still writes the listing named by -l" cmp -s "$GOLD/appendix_d.lst" "$T/u/stdout.lst"
+# the /dev/null guard of make test catches a device replaced by a file
+: > "$T/u/fake-null"
+DEVNULL_PATH="$T/u/fake-null" sh "$HERE/../devnull.sh" "a fake suite" 2>"$T/u/devnull.err"
+check "devnull guard: a regular file fails" [ $? -eq 1 ]
+check "devnull guard: names the suite" grep -q "after suite: a fake suite" "$T/u/devnull.err"
+sh "$HERE/../devnull.sh" "micc"
+check "devnull guard: /dev/null is a character device" [ $? -eq 0 ]
 # a failed compile leaves an earlier opcode file alone
 cp "$HERE/neg/out_of_reach.mic" "$T/u/moves.mic"
 (cd "$T/u" && "$MICC" moves.mic 2>/dev/null)
