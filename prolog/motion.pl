@@ -30,12 +30,14 @@
             motion_notify/1,              % +Event
             motion_set_actuator/1,        % :Goal or none
             motion_actuate/4,             % +From, +To, +Speed, -Outcome
+            motion_rehearse/1,            % :Goal
+            motion_rehearsing/0,
             exception_text/2              % +Exception, -Text
           ]).
 
-:- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:).
+:- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:), motion_rehearse(0).
 
-:- dynamic listener/2, actuator/1.
+:- dynamic listener/2, actuator/1, rehearsing/0.
 
 %!  motion_add_listener(+Id, :Goal) is det.
 %
@@ -51,6 +53,7 @@ motion_remove_listener(Id) :-
 %
 %   A listener that fails or raises is reported and does not stop the
 %   others or the task.
+motion_notify(_) :- rehearsing, !.
 motion_notify(Event) :-
     forall(listener(Id, G),
            (   catch(call(G, Event), E,
@@ -72,6 +75,7 @@ motion_set_actuator(G) :-
 %!  motion_actuate(+From, +To, +Speed, -Outcome) is det.
 %
 %   Outcome is ok, rejected(Reason), stopped(ActualPoint) or lost(Reason).
+motion_actuate(_, _, _, ok) :- rehearsing, !.
 motion_actuate(From, To, Speed, Outcome) :-
     (   actuator(G)
     ->  catch(call(G, From, To, Speed, Outcome0), E,
@@ -79,6 +83,23 @@ motion_actuate(From, To, Speed, Outcome) :-
         (   nonvar(Outcome0) -> Outcome = Outcome0 ; Outcome = lost('actuator gave no answer') )
     ;   Outcome = ok
     ).
+
+%!  motion_rehearse(:Goal) is semidet.
+%
+%   Runs Goal as a rehearsal: no listener hears an event (no report, no
+%   MOVES.MIC) and the actuator is not called (every motion succeeds
+%   where the plan puts it, as offline).  The planner's range checks and
+%   CALC's kinematic checks still run, so a rehearsal fails where the
+%   real run would fail before sending a motion.  Pragma rehearses a
+%   whole request before it moves anything.
+motion_rehearse(G) :-
+    (   rehearsing
+    ->  call(G)
+    ;   setup_call_cleanup(assertz(rehearsing), G, retractall(rehearsing))
+    ).
+
+%!  motion_rehearsing is semidet.  True inside motion_rehearse/1.
+motion_rehearsing :- rehearsing.
 
 %!  exception_text(+E, -Text) is det.  One line for an exception.
 exception_text(error(robot(Msg), _), Msg) :- !.

@@ -19,7 +19,7 @@ CLANG   ?= $(shell command -v clang || command -v clang-14 || echo clang)
 PEER    ?= ../../shared/peer-rvg
 
 CORE    := vec.c scan.c syn.c lex.c parse.c
-APP     := $(CORE) world.c pragma.c plan.c shell.c edit.c main.c
+APP     := $(CORE) plan.c shell.c edit.c main.c
 HDRS    := $(wildcard *.h)
 
 .PHONY: all test bench fuzz clean install unit conformance corpus e2e
@@ -32,8 +32,8 @@ rvg: $(APP) $(HDRS)
 rvg-asan: $(APP) $(HDRS)
 	$(CC) -O1 -g $(WARN) $(SAN) $(SWIPL_CFLAGS) -o $@ $(APP) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
 
-test_unit: test_unit.c $(CORE) world.c pragma.c $(HDRS)
-	$(CC) -O1 -g $(WARN) $(SAN) -o $@ test_unit.c $(CORE) world.c pragma.c -lcmocka -lm
+test_unit: test_unit.c $(CORE) $(HDRS)
+	$(CC) -O1 -g $(WARN) $(SAN) -o $@ test_unit.c $(CORE) -lcmocka -lm
 
 # The C tests run under ASan/UBSan.  The embedded SWI-Prolog keeps its
 # heap until exit, so runs of rvg-asan set ASAN_OPTIONS=detect_leaks=0.
@@ -69,8 +69,8 @@ fuzz_load: fuzz_load.c $(CORE) $(HDRS)
 
 # Seeds: the robot grammar+lexicon, the peer pair if present, and small
 # hand-made files; FUZZ_TIME bounds the run (seconds).
-fuzz_sent: fuzz_sent.c $(CORE) world.c pragma.c $(HDRS)
-	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_sent.c $(CORE) world.c pragma.c -lm
+fuzz_sent: fuzz_sent.c $(CORE) $(HDRS)
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_sent.c $(CORE) -lm
 
 fuzz: fuzz_load fuzz_sent
 	mkdir -p fuzz-corpus fuzz-sent-corpus

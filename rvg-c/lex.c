@@ -468,3 +468,51 @@ void rvg_lex_print(const rvg_lexicon *x, FILE *f)
     fprintf(f, "\n");
   }
 }
+
+/* ------------------------------------------------------------ suggestions */
+
+/* Levenshtein distance of a and b, or limit + 1 once it exceeds limit. */
+static int edit_distance(const char *a, const char *b, int limit)
+{
+  size_t la = strlen(a), lb = strlen(b);
+  if (la > 63 || lb > 63) return limit + 1;
+  if ((la > lb ? la - lb : lb - la) > (size_t)limit) return limit + 1;
+  int row[64], prev[64];
+  for (size_t j = 0; j <= lb; j++) prev[j] = (int)j;
+  for (size_t i = 1; i <= la; i++) {
+    row[0] = (int)i;
+    int best = row[0];
+    for (size_t j = 1; j <= lb; j++) {
+      int c = prev[j - 1] + (a[i - 1] != b[j - 1]);
+      if (prev[j] + 1 < c) c = prev[j] + 1;
+      if (row[j - 1] + 1 < c) c = row[j - 1] + 1;
+      row[j] = c;
+      if (c < best) best = c;
+    }
+    if (best > limit) return limit + 1;
+    memcpy(prev, row, sizeof(int) * (lb + 1));
+  }
+  return prev[lb];
+}
+
+int rvg_lex_suggest(const rvg_lexicon *x, const char *word, char out[][64], int max)
+{
+  int n = 0;
+  if (max > 16) max = 16;
+  int limit = strlen(word) <= 3 ? 1 : 2;
+  for (int d = 1; d <= limit && n < max; d++)
+    for (int i = 0; i < x->n && n < max; i++) {
+      const rvg_entry *e = &x->e[i];
+      if (e->cls != RVG_CLASS_NONE || !isalpha((unsigned char)e->spelling[0])) continue;
+      if (edit_distance(word, e->spelling, limit) != d) continue;
+      char sp[64];
+      snprintf(sp, sizeof sp, "%s", e->spelling);
+      for (char *c = sp; *c; c++) if (*c == '_') *c = ' ';
+      int dup = 0;
+      for (int k = 0; k < n; k++) if (!strcmp(out[k], sp)) dup = 1;
+      if (dup) continue;
+      snprintf(out[n], 64, "%s", sp);
+      n++;
+    }
+  return n;
+}

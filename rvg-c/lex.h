@@ -76,6 +76,10 @@ typedef struct rvg_lookup {
 /* Look up a word (lower-case); classes are tried after spellings and
 ** morphology.  Returns the number of entries found. */
 int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out);
+/* Up to max known spellings closest to an unknown word (edit distance at
+** most 2, nearest first; multiword spellings with spaces), into out;
+** returns how many. */
+int rvg_lex_suggest(const rvg_lexicon *x, const char *word, char out[][64], int max);
 /* The value of attribute key on entry e, or NULL. */
 const char *rvg_lex_attr(const rvg_entry *e, const char *key);
 /* Write the lexicon back in .lex format (used by the editor). */

@@ -5,7 +5,7 @@
 ** lines; with no arguments rvg is the English shell on the planner;
 ** -c runs sentences in order; `rvg edit` is the grammar Editor.  This file
 ** only decides which of those runs and with what; the work is in parse.c,
-** pragma.c, plan.c, shell.c and edit.c.
+** plan.c (the seam to Pragma, prolog/pragma.pl), shell.c and edit.c.
 */
 #include <stdio.h>
 #include <stdlib.h>

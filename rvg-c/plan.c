@@ -1,58 +1,115 @@
 /*
-** plan.c -- the MIC Planner embedded through SWI-Prolog's C interface.
+** plan.c -- the seam to Prolog: parses in as terms, Pragma and the planner.
 **
 ** The thesis's Pragma wrote task predicates to a file the planner read
-** (4.1.3).  Here the planner runs in the same process: PL_initialise
-** starts SWI-Prolog once, planner.pl is loaded with the flag rvg_embedded
-** set (no banner), and every goal goes through rvg_bridge:run_text/3 in a
-** query opened with PL_Q_NODEBUG|PL_Q_CATCH_EXCEPTION, so a Prolog error
-** comes back as a message and never as a crash or a debugger prompt.
-** C's stdout is flushed before each call and Prolog's after it, so the
-** two sides' output stays in order on a pipe.
+** (4.1.3), and kept a second world model for itself.  Here Pragma is
+** Prolog (prolog/pragma.pl) beside the one world model, and this file is
+** the whole seam: for every input line it builds one term with the
+** foreign interface -- the tokens, and the accepted path's CPSR frames
+** with each word's stem, production and lexicon attributes -- and calls
+** pragma:pragma_line/2, which interprets, rehearses, performs and prints.
+** No goal is ever built as text: a name typed by the user is an atom
+** inside a term, whatever characters it holds.  There are no fixed-size
+** buffers on the way: frames, words and clauses are as many as the parse
+** has.  Questions Prolog asks back are read by the shell's own reader
+** (rvg_c:read_line/2, a foreign predicate), so they read the same input
+** the sentences come from.  Queries run with PL_Q_NODEBUG |
+** PL_Q_CATCH_EXCEPTION: an error is a message, never a debugger prompt.
 */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <SWI-Stream.h>
 #include <SWI-Prolog.h>
 #include "plan.h"
 
 static int started;                  /* PL_initialise succeeded */
-static predicate_t p_run, p_snap, p_call1; /* cached predicates */
+static rvg_plan_reader reader;       /* the shell's line reader */
+static void *reader_ctx;             /* its context */
 
-/* Call module:goal text once; 1, 0 or -1 (exception, message in err). */
-static int call_text(const char *text, char *err, int errsize)
+/* ------------------------------------------------------------- helpers */
+
+static int put_atom(term_t t, const char *s)
 {
-  fid_t fid = PL_open_foreign_frame();
-  term_t g = PL_new_term_ref();
-  int rc = -1;
-  if (!g) goto out;
-  if (!PL_put_term_from_chars(g, REP_UTF8, (size_t)-1, text)) {
-    snprintf(err, (size_t)errsize, "cannot read goal %s", text);
-    goto out;
-  }
-  qid_t q = PL_open_query(NULL, PL_Q_NODEBUG | PL_Q_CATCH_EXCEPTION, p_call1, g);
-  if (!q) goto out;
-  rc = PL_next_solution(q) ? 1 : 0;
+  return PL_put_chars(t, PL_ATOM | REP_UTF8, (size_t)-1, s);
+}
+
+/* Call Module:Name(Args...) once; 1 success, 0 failure, -1 exception
+** (message in err when given). */
+static int call_pred(const char *module, const char *name, int arity, term_t args,
+                     char *err, int errsize)
+{
+  predicate_t pr = PL_predicate(name, arity, module);
+  Sflush(Suser_output);
+  fflush(stdout);
+  qid_t q = PL_open_query(NULL, PL_Q_NODEBUG | PL_Q_CATCH_EXCEPTION, pr, args);
+  if (!q) return -1;
+  int rc = PL_next_solution(q) ? 1 : 0;
   term_t ex = PL_exception(q);
   if (ex) {
     char *s = NULL;
     rc = -1;
-    if (PL_get_chars(ex, &s, CVT_WRITE | BUF_DISCARDABLE | REP_UTF8))
+    if (err && PL_get_chars(ex, &s, CVT_WRITEQ | BUF_DISCARDABLE | REP_UTF8))
       snprintf(err, (size_t)errsize, "%s", s);
     PL_clear_exception();
   }
   PL_cut_query(q);
-out:
-  PL_discard_foreign_frame(fid);
+  Sflush(Suser_output);
   return rc;
 }
 
-int rvg_plan_open(const char *argv0, const char *prolog_dir, char *err, int errsize)
+/* rvg_c:read_line(+Prompt, -Line): the shell reads an answer. */
+static foreign_t pl_read_line(term_t prompt, term_t line)
+{
+  char *p = NULL, *l = NULL;
+  if (!PL_get_chars(prompt, &p, CVT_ATOM | CVT_STRING | REP_UTF8 | BUF_DISCARDABLE)) p = "";
+  Sflush(Suser_output);
+  if (!reader || !reader(reader_ctx, p, &l)) return PL_unify_atom_chars(line, "end_of_file");
+  int ok = PL_unify_chars(line, PL_STRING | REP_UTF8, (size_t)-1, l);
+  free(l);
+  return ok;
+}
+
+/* planner:last_failure(R) as text, or "". */
+static void last_failure(char *why, int whysize)
+{
+  why[0] = '\0';
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_ref();
+  if (call_pred("planner", "last_failure", 1, a, NULL, 0) == 1) {
+    char *s = NULL;
+    if (PL_get_chars(a, &s, CVT_WRITE | BUF_DISCARDABLE | REP_UTF8))
+      snprintf(why, (size_t)whysize, "%s", s);
+  }
+  PL_discard_foreign_frame(fid);
+}
+
+/* -------------------------------------------------------- start, stop */
+
+static int load(const char *dir, const char *file, char *err, int errsize)
+{
+  size_t n = strlen(dir) + strlen(file) + 2;
+  char *path = malloc(n);
+  if (!path) { snprintf(err, (size_t)errsize, "out of memory"); return -1; }
+  snprintf(path, n, "%s/%s", dir, file);
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_ref();
+  int rc = put_atom(a, path) ? call_pred("user", "use_module", 1, a, err, errsize) : -1;
+  if (rc != 1 && !err[0]) snprintf(err, (size_t)errsize, "cannot load %s", path);
+  PL_discard_foreign_frame(fid);
+  free(path);
+  return rc == 1 ? 0 : -1;
+}
+
+int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
+                  void *ctx, char *err, int errsize)
 {
   static char *av[8];
   static char a0[1024];
-  char goal[4096];
+  err[0] = '\0';
   if (started) return 0;
+  reader = rd;
+  reader_ctx = ctx;
   snprintf(a0, sizeof a0, "%s", argv0 ? argv0 : "rvg");
   int n = 0;
   av[n++] = a0;
@@ -60,83 +117,274 @@ int rvg_plan_open(const char *argv0, const char *prolog_dir, char *err, int errs
   av[n++] = "--no-signals";
   av[n++] = "--no-packs";
   av[n] = NULL;
+  PL_register_foreign_in_module("rvg_c", "read_line", 2, (pl_function_t)pl_read_line, 0);
   if (!PL_initialise(n, av)) { snprintf(err, (size_t)errsize, "cannot start SWI-Prolog"); return -1; }
   started = 1;
-  p_call1 = PL_predicate("call", 1, "user");
-  if (call_text("create_prolog_flag(rvg_embedded, true, [])", err, errsize) != 1) return -1;
-  snprintf(goal, sizeof goal, "use_module('%s/planner.pl')", prolog_dir);
-  if (call_text(goal, err, errsize) != 1) {
-    if (!err[0]) snprintf(err, (size_t)errsize, "cannot load %s/planner.pl", prolog_dir);
-    return -1;
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_refs(3);
+  int ok = put_atom(a, "rvg_embedded") && PL_put_atom_chars(a + 1, "true") && PL_put_nil(a + 2)
+           && call_pred("user", "create_prolog_flag", 3, a, err, errsize) == 1;
+  PL_discard_foreign_frame(fid);
+  if (!ok) return -1;
+  if (load(prolog_dir, "planner.pl", err, errsize) < 0) return -1;
+  if (load(prolog_dir, "pragma.pl", err, errsize) < 0) return -1;
+  /* both kinds of question read the shell's input: rvg_c:read_line */
+  const char *who[2][2] = { { "pragma", "pragma_set_line_reader" }, { "ask", "ask_set_reader" } };
+  for (int i = 0; i < 2; i++) {
+    fid = PL_open_foreign_frame();
+    term_t r = PL_new_term_ref(), m = PL_new_term_ref(), p = PL_new_term_ref();
+    functor_t colon = PL_new_functor(PL_new_atom(":"), 2);
+    ok = put_atom(m, "rvg_c") && put_atom(p, "read_line") && PL_cons_functor(r, colon, m, p)
+         && call_pred(who[i][0], who[i][1], 1, r, err, errsize) == 1;
+    PL_discard_foreign_frame(fid);
+    if (!ok) { if (!err[0]) snprintf(err, (size_t)errsize, "cannot install the line reader"); return -1; }
   }
-  snprintf(goal, sizeof goal, "use_module('%s/rvg_bridge.pl')", prolog_dir);
-  if (call_text(goal, err, errsize) != 1) {
-    if (!err[0]) snprintf(err, (size_t)errsize, "cannot load %s/rvg_bridge.pl", prolog_dir);
-    return -1;
-  }
-  p_run = PL_predicate("run_text", 3, "rvg_bridge");
-  p_snap = PL_predicate("snapshot", 1, "rvg_bridge");
   return 0;
 }
 
 void rvg_plan_close(void)
 {
-  if (started) PL_cleanup(0);
+  if (started) { Sflush(Suser_output); PL_cleanup(0); }
   started = 0;
 }
 
-int rvg_plan_call(const char *goal, int quiet, char *why, int whysize)
-{
-  why[0] = '\0';
-  if (!started) { snprintf(why, (size_t)whysize, "the planner is not running"); return -1; }
-  fflush(stdout);
-  fid_t fid = PL_open_foreign_frame();
-  term_t a = PL_new_term_refs(3);
-  int rc = -1;
-  if (!a || !PL_put_string_chars(a, goal) || !PL_put_atom_chars(a + 1, quiet ? "true" : "false")) {
-    snprintf(why, (size_t)whysize, "out of Prolog memory");
-    goto out;
-  }
-  qid_t q = PL_open_query(NULL, PL_Q_NODEBUG | PL_Q_CATCH_EXCEPTION, p_run, a);
-  if (!q) goto out;
-  if (PL_next_solution(q)) {
-    char *s = NULL;
-    if (PL_get_chars(a + 2, &s, CVT_STRING | CVT_ATOM | BUF_DISCARDABLE | REP_UTF8)) {
-      if (!strcmp(s, "ok")) rc = 1;
-      else if (!strncmp(s, "fail:", 5)) { rc = 0; snprintf(why, (size_t)whysize, "%s", s + 5); }
-      else { rc = -1; snprintf(why, (size_t)whysize, "%s", !strncmp(s, "error:", 6) ? s + 6 : s); }
-    }
-  } else {
-    term_t ex = PL_exception(q);
-    char *s = NULL;
-    if (ex && PL_get_chars(ex, &s, CVT_WRITE | BUF_DISCARDABLE | REP_UTF8))
-      snprintf(why, (size_t)whysize, "%s", s);
-    else snprintf(why, (size_t)whysize, "the planner's bridge failed");
-    if (ex) PL_clear_exception();
-  }
-  PL_cut_query(q);
-out:
-  PL_discard_foreign_frame(fid);
-  /* keep only the first line of a message */
-  char *nl = strchr(why, '\n');
-  if (nl) *nl = '\0';
-  return rc;
-}
-
-int rvg_plan_snapshot(rvg_world *w)
+int rvg_plan_options(const rvg_plan_opts *o)
 {
   if (!started) return -1;
   fid_t fid = PL_open_foreign_frame();
-  term_t a = PL_new_term_ref();
-  int rc = -1;
-  qid_t q = a ? PL_open_query(NULL, PL_Q_NODEBUG | PL_Q_CATCH_EXCEPTION, p_snap, a) : 0;
-  if (q) {
+  term_t l = PL_new_term_ref(), h = PL_new_term_ref(), v = PL_new_term_ref();
+  const char *names[] = { "goals", "quiet", "answers", "port" };
+  int ok = PL_put_nil(l);
+  for (int i = 3; i >= 0 && ok; i--) {
+    const char *val = i == 0 ? (o->goals ? "true" : "false") : i == 1 ? (o->quiet ? "true" : "false")
+                    : i == 2 ? (o->answers ? "true" : "false") : (o->port ? o->port : "none");
+    ok = put_atom(v, val) && PL_cons_functor(h, PL_new_functor(PL_new_atom(names[i]), 1), v)
+         && PL_cons_list(l, h, l);
+  }
+  int rc = ok ? call_pred("pragma", "pragma_options", 1, l, NULL, 0) : -1;
+  PL_discard_foreign_frame(fid);
+  return rc == 1 ? 0 : -1;
+}
+
+/* ----------------------------------------------------- the input term */
+
+/* [K-V, ...] of a lexicon entry (or [] when e is NULL). */
+static int put_attrs(term_t t, const rvg_entry *e)
+{
+  static functor_t minus;
+  if (!minus) minus = PL_new_functor(PL_new_atom("-"), 2);
+  if (!PL_put_nil(t)) return 0;
+  term_t k = PL_new_term_ref(), v = PL_new_term_ref(), kv = PL_new_term_ref();
+  for (int i = e ? e->nattr - 1 : -1; i >= 0; i--)
+    if (!put_atom(k, e->attr[i].key) || !put_atom(v, e->attr[i].val) ||
+        !PL_cons_functor(kv, minus, k, v) || !PL_cons_list(t, kv, t)) return 0;
+  return 1;
+}
+
+/* [t(Token, Stem, Attrs), ...] */
+static int put_tokens(term_t t, const rvg_lexicon *x, const rvg_sentence *s)
+{
+  functor_t f = PL_new_functor(PL_new_atom("t"), 3);
+  term_t a = PL_new_term_refs(3), item = PL_new_term_ref();
+  if (!PL_put_nil(t)) return 0;
+  for (int i = s->n - 1; i >= 0; i--) {
+    const rvg_lookup *lk = &s->lk[i];
+    const rvg_entry *e = lk->n > 0 ? &x->e[lk->idx[0]] : NULL;
+    if (!put_atom(a, s->word[i]) || !put_atom(a + 1, lk->n > 0 && lk->stem[0] ? lk->stem : s->word[i]) ||
+        !put_attrs(a + 2, e) || !PL_cons_functor_v(item, f, a) || !PL_cons_list(t, item, t)) return 0;
+  }
+  return 1;
+}
+
+typedef struct frame {
+  const char *role;                  /* the grammar's `open` role */
+  int first, n;                      /* its words: idx[first .. first+n) */
+} frame;
+
+typedef struct framebuf {
+  frame *f;                          /* frames in CPSR order */
+  int n, cap;                        /* how many, room */
+  int *idx;                          /* step indices of their words */
+  int ni, icap;                      /* how many, room */
+} framebuf;
+
+static int fb_frame(framebuf *b, const char *role)
+{
+  if (b->n == b->cap) {
+    int cap = b->cap ? 2 * b->cap : 16;
+    frame *f = realloc(b->f, sizeof *f * (size_t)cap);
+    if (!f) return -1;
+    b->f = f; b->cap = cap;
+  }
+  b->f[b->n].role = role;
+  b->f[b->n].first = b->ni;
+  b->f[b->n].n = 0;
+  b->n++;
+  return 0;
+}
+
+static int fb_word(framebuf *b, int step)
+{
+  if (b->ni == b->icap) {
+    int cap = b->icap ? 2 * b->icap : 32;
+    int *idx = realloc(b->idx, sizeof *idx * (size_t)cap);
+    if (!idx) return -1;
+    b->idx = idx; b->icap = cap;
+  }
+  b->idx[b->ni++] = step;
+  b->f[b->n - 1].n++;
+  return 0;
+}
+
+/* The accepted path's frames: each `open` starts one; a word lexed goes
+** to the frame open at the time; the final punctuation (the initfinal
+** production) ends the sentence with an `end` frame of its own. */
+static int collect_frames(const rvg_parser *p, const rvg_event **st, int n, framebuf *b)
+{
+  int open = 0;
+  for (int i = 0; i < n; i++) {
+    const rvg_event *e = st[i];
+    if (e->kind == RVG_EV_OPEN) {
+      if (fb_frame(b, p->g->role[e->prod]) < 0) return -1;
+      open = 1;
+      continue;
+    }
+    if (e->kind != RVG_EV_FIRE || e->word < 0) continue;
+    if (e->prod == p->g->initfinal) {
+      if (fb_frame(b, "end") < 0 || fb_word(b, i) < 0) return -1;
+      open = 0;
+      continue;
+    }
+    if (!open) { if (fb_frame(b, "none") < 0) return -1; open = 1; }
+    if (fb_word(b, i) < 0) return -1;
+  }
+  return 0;
+}
+
+/* [frame(Role, [w(Tok, Stem, Suffix, Prod, Attrs), ...]), ...] */
+static int put_frames(term_t t, const rvg_parser *p, const rvg_sentence *s)
+{
+  const rvg_event **st;
+  int n = rvg_parse_steps(p->path, &st);
+  if (n < 0) return 0;
+  framebuf b = { 0 };
+  int ok = collect_frames(p, st, n, &b) == 0 && PL_put_nil(t);
+  functor_t fw = PL_new_functor(PL_new_atom("w"), 5), ff = PL_new_functor(PL_new_atom("frame"), 2);
+  term_t a = PL_new_term_refs(5), wl = PL_new_term_ref(), w = PL_new_term_ref();
+  term_t fa = PL_new_term_refs(2), fr = PL_new_term_ref();
+  for (int i = b.n - 1; i >= 0 && ok; i--) {
+    ok = PL_put_nil(wl);
+    for (int j = b.f[i].n - 1; j >= 0 && ok; j--) {
+      const rvg_event *e = st[b.idx[b.f[i].first + j]];
+      const rvg_lookup *lk = &s->lk[e->word];
+      const char *tok = s->word[e->word];
+      const char *prod = p->g->prod[e->prod].name;
+      /* a name is its token: a stem is cut to the lookup's buffer */
+      const char *stem = !strcmp(prod, "NAME") || !lk->stem[0] ? tok : lk->stem;
+      ok = put_atom(a, tok) && put_atom(a + 1, stem) && put_atom(a + 2, lk->suffix) &&
+           put_atom(a + 3, prod) && put_attrs(a + 4, e->entry >= 0 ? &p->x->e[e->entry] : NULL) &&
+           PL_cons_functor_v(w, fw, a) && PL_cons_list(wl, w, wl);
+    }
+    ok = ok && put_atom(fa, b.f[i].role) && PL_put_term(fa + 1, wl) &&
+         PL_cons_functor_v(fr, ff, fa) && PL_cons_list(t, fr, t);
+  }
+  free(b.f);
+  free(b.idx);
+  free(st);
+  return ok;
+}
+
+/* The first token no path lexed: one past the furthest path's last word. */
+static int furthest_word(const rvg_parser *p)
+{
+  int w = -1;
+  for (const rvg_event *e = p->furthest; e; e = e->prev)
+    if (e->kind == RVG_EV_FIRE && e->word > w) w = e->word;
+  return w + 1;
+}
+
+/* unknown(Index, [Suggestion, ...]) */
+static int put_unknown(term_t t, const rvg_parser *p, const rvg_sentence *s)
+{
+  char sugg[3][64];
+  int ns = rvg_lex_suggest(p->x, s->word[p->unknown], sugg, 3);
+  term_t l = PL_new_term_ref(), h = PL_new_term_ref(), i = PL_new_term_ref();
+  int ok = PL_put_nil(l);
+  for (int k = ns - 1; k >= 0 && ok; k--) ok = put_atom(h, sugg[k]) && PL_cons_list(l, h, l);
+  return ok && PL_put_integer(i, p->unknown) &&
+         PL_cons_functor(t, PL_new_functor(PL_new_atom("unknown"), 2), i, l);
+}
+
+int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s)
+{
+  if (!started) return RVG_PLAN_ERROR;
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_refs(3), in = PL_new_term_refs(2), r = PL_new_term_ref();
+  int ok = PL_put_chars(a, PL_STRING | REP_UTF8, (size_t)-1, text) && put_tokens(a + 1, p->x, s);
+  if (ok && p->status == RVG_OK) {
+    term_t fl = PL_new_term_ref();
+    ok = put_frames(fl, p, s) && PL_cons_functor(r, PL_new_functor(PL_new_atom("parse"), 1), fl);
+  } else if (ok && p->status == RVG_UNKNOWN) {
+    ok = put_unknown(r, p, s);
+  } else if (ok) {
+    term_t i = PL_new_term_ref(), tr = PL_new_term_ref();
+    ok = PL_put_integer(i, furthest_word(p)) && PL_put_nil(tr) &&
+         PL_cons_functor(r, PL_new_functor(PL_new_atom("fail"), 2), i, tr);
+  }
+  ok = ok && PL_put_term(a + 2, r) &&
+       PL_cons_functor_v(in, PL_new_functor(PL_new_atom("input"), 3), a);
+  int st = RVG_PLAN_ERROR;
+  if (ok && call_pred("pragma", "pragma_line", 2, in, NULL, 0) == 1) {
+    char *s1 = NULL;
+    if (PL_get_atom_chars(in + 1, &s1))
+      st = !strcmp(s1, "ok") ? RVG_PLAN_OK : !strcmp(s1, "quit") ? RVG_PLAN_QUIT : RVG_PLAN_FAILED;
+  }
+  if (st == RVG_PLAN_ERROR) printf("Internal error: the sentence could not reach Pragma.\n");
+  PL_discard_foreign_frame(fid);
+  return st;
+}
+
+int rvg_plan_goal_text(const char *text)
+{
+  if (!started) return RVG_PLAN_ERROR;
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_refs(2);
+  int st = RVG_PLAN_ERROR;
+  if (PL_put_chars(a, PL_STRING | REP_UTF8, (size_t)-1, text) &&
+      call_pred("pragma", "pragma_goal_text", 2, a, NULL, 0) == 1) {
     char *s = NULL;
-    if (PL_next_solution(q) && PL_get_chars(a, &s, CVT_STRING | CVT_ATOM | BUF_DISCARDABLE | REP_UTF8))
-      rc = rvg_world_read(w, s);
-    if (PL_exception(q)) PL_clear_exception();
-    PL_cut_query(q);
+    if (PL_get_atom_chars(a + 1, &s)) st = !strcmp(s, "ok") ? RVG_PLAN_OK : RVG_PLAN_FAILED;
   }
   PL_discard_foreign_frame(fid);
-  return rc;
+  return st;
+}
+
+int rvg_plan_set(const char *name, const char *value, char *why, int whysize)
+{
+  why[0] = '\0';
+  if (!started) { snprintf(why, (size_t)whysize, "the planner is not running"); return 0; }
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_ref();
+  int rc = put_atom(a, value) ? call_pred("planner", name, 1, a, why, whysize) : -1;
+  PL_discard_foreign_frame(fid);
+  if (rc == 0) last_failure(why, whysize);
+  return rc == 1;
+}
+
+int rvg_plan_world(const char *file, char *why, int whysize)
+{
+  why[0] = '\0';
+  if (!started) return 0;
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_ref();
+  int rc = put_atom(a, file) ? call_pred("pragma", "pragma_world", 1, a, why, whysize) : -1;
+  if (rc == 0) last_failure(why, whysize);
+  PL_discard_foreign_frame(fid);
+  return rc == 1;
+}
+
+int rvg_plan_reset(void)
+{
+  if (!started) return -1;
+  return call_pred("pragma", "pragma_reset", 0, 0, NULL, 0) == 1 ? 0 : -1;
 }

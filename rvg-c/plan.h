@@ -1,19 +1,49 @@
 /*
-** plan.h -- the MIC Planner embedded through SWI-Prolog's C interface.
+** plan.h -- the seam to Prolog: parses in as terms, Pragma and the planner.
 */
 #ifndef rvg_plan_h
 #define rvg_plan_h
 
-#include "world.h"
+#include "parse.h"
 
-/* Start Prolog and load planner.pl and rvg_bridge.pl from prolog_dir;
-** 0, or -1 with a message in err. */
-int rvg_plan_open(const char *argv0, const char *prolog_dir, char *err, int errsize);
+enum rvg_plan_status {
+  RVG_PLAN_OK,                       /* the request was done */
+  RVG_PLAN_FAILED,                   /* refused, or failed; it said why */
+  RVG_PLAN_QUIT,                     /* "quit" */
+  RVG_PLAN_ERROR                     /* the seam itself failed */
+};
+
+/* Reads one answer line for a question Prolog asks: prints prompt, stores
+** a malloc'd line (no newline) in *line and returns 1, or 0 at the end of
+** input.  ctx is the shell's. */
+typedef int (*rvg_plan_reader)(void *ctx, const char *prompt, char **line);
+
+typedef struct rvg_plan_opts {
+  int goals;                         /* print "goal: G" before each goal */
+  int quiet;                         /* hide the planner's own report */
+  int answers;                       /* a person or a pipe can answer */
+  const char *port;                  /* robot port for "connect", or NULL */
+} rvg_plan_opts;
+
+/* Start Prolog, load planner.pl and pragma.pl from prolog_dir, install the
+** line reader; 0, or -1 with a message in err. */
+int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
+                  void *ctx, char *err, int errsize);
 void rvg_plan_close(void);
-/* Call a goal (text) in module planner.  Returns 1 on success, 0 on
-** failure and -1 on a Prolog error; why gets the one-line reason. */
-int rvg_plan_call(const char *goal, int quiet, char *why, int whysize);
-/* Read the planner's world into w; 0 or -1. */
-int rvg_plan_snapshot(rvg_world *w);
+/* Pragma's options; 0 or -1. */
+int rvg_plan_options(const rvg_plan_opts *o);
+/* One input line: the parse result of s (p's last run) as a term, to
+** pragma:pragma_line/2.  Returns enum rvg_plan_status. */
+int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s);
+/* A "?- Goal" line: Goal's text to pragma:pragma_goal_text/2. */
+int rvg_plan_goal_text(const char *text);
+/* planner:Name(Value) with Value an atom (autoAnswer(yes) ...); 1 if it
+** succeeded, 0 if not, with the planner's reason in why. */
+int rvg_plan_set(const char *name, const char *value, char *why, int whysize);
+/* Load a world file (planner initialize/1) and make it the world "reset
+** the world" returns to; 1 or 0 with why. */
+int rvg_plan_world(const char *file, char *why, int whysize);
+/* Re-initialize to the start world and forget "it" (--reset). */
+int rvg_plan_reset(void);
 
 #endif

@@ -3,10 +3,11 @@
 **
 ** Three ways in, one pipeline: a line becomes an rvg_sentence, the parser
 ** runs it, and either the result line is printed (--syntax-only, the
-** reference's output contract) or Pragma turns the CPSR into planner
-** goals and answers (pragma.c) which plan.c runs in the embedded
-** SWI-Prolog.  The interactive shell uses libedit for line editing and
-** history.
+** reference's output contract) or plan.c hands the parse, as a term, to
+** Pragma in the embedded SWI-Prolog (prolog/pragma.pl), which interprets,
+** checks and carries it out.  The interactive shell uses libedit for line
+** editing and history; Prolog's questions back read through the same
+** reader (read_answer), so a pipe answers them with its next line.
 */
 #include <stdio.h>
 #include <stdlib.h>
@@ -83,7 +84,6 @@ int rvg_shell_syntax(const rvg_options *o)
 /* ------------------------------------------------ the English front end */
 
 #include <editline/readline.h>
-#include "pragma.h"
 #include "plan.h"
 
 typedef struct session {
@@ -91,149 +91,80 @@ typedef struct session {
   rvg_grammar *g;                    /* the robot grammar */
   rvg_lexicon *x;                    /* its lexicon */
   rvg_parser p;                      /* the parser */
-  rvg_pragma d;                      /* discourse state */
-  int interactive;                   /* a person answers questions */
+  int mode;                          /* where input comes from: IN_* */
   int quit;                          /* "quit" was said */
 } session;
 
-static char *ask_line(session *S, const char *prompt)
+enum { IN_ARGS, IN_TTY, IN_PIPE };   /* -c sentences, a terminal, a pipe */
+
+/* The line reader Prolog's questions use (plan.h): the same input the
+** sentences come from.  On a pipe the answer is echoed after the prompt,
+** so a transcript reads as typed; -c sentences are not answers. */
+static int read_answer(void *ctx, const char *prompt, char **line)
 {
-  if (!S->interactive) return NULL;
+  session *S = ctx;
   fflush(stdout);
-  return readline(prompt);
-}
-
-static void print_frames(const rvg_clause *c, int k)
-{
-  printf("  CPSR clause %d:", k + 1);
-  for (int i = 0; i < c->n; i++) {
-    printf(" %s[", c->f[i].role);
-    for (int j = 0; j < c->f[i].n; j++) printf("%s%s", j ? " " : "", c->f[i].w[j].tok);
-    printf("]");
+  if (S->mode == IN_TTY) {
+    char *l = readline(prompt);
+    if (!l) { printf("\n"); return 0; }
+    if (*l) add_history(l);
+    *line = l;
+    return 1;
   }
-  printf("\n");
-}
-
-/* Run one clause to its end; 0 on success, -1 on failure. */
-static int run_clause(session *S, const rvg_clause *c)
-{
-  rvg_interp *r = malloc(sizeof *r);
-  if (!r) return -1;
-  int rc = -1;
-  for (int attempt = 0; attempt < 4; attempt++) {
-    rvg_world w;
-    if (rvg_plan_snapshot(&w) < 0) { printf("I cannot read the world model.\n"); break; }
-    rvg_pragma_interpret(&S->d, c, &w, r);
-    if (r->kind == RVG_P_QUIT) { printf("%s\n", r->text); S->quit = 1; rc = 0; break; }
-    if (r->kind == RVG_P_ANSWER) {
-      printf(S->o->goals ? "answer: %s\n" : "%s\n", r->text);
-      rvg_pragma_done(&S->d, r);
-      rc = 0;
-      break;
-    }
-    if (r->kind == RVG_P_ERROR) { printf("%s\n", r->text); break; }
-    if (r->kind == RVG_P_ASK_WHICH) {
-      printf("%s\n", r->text);
-      char *ans = ask_line(S, "which? ");
-      if (!ans) break;
-      int ok = 0;
-      for (int i = 0; i < r->nchoice; i++) if (!strcmp(ans, r->choice[i])) ok = 1;
-      snprintf(S->d.chosen, sizeof S->d.chosen, "%s", ans);
-      free(ans);
-      if (!ok) { printf("That is not one of them.\n"); break; }
-      continue;
-    }
-    if (r->kind == RVG_P_ASK_CREATE) {
-      char why[512];
-      printf("%s\n", r->text);
-      char *ans = ask_line(S, "(y or n)? ");
-      int yes = ans && (ans[0] == 'y' || ans[0] == 'Y');
-      free(ans);
-      if (!yes) break;
-      char g[128];
-      snprintf(g, sizeof g, "insert(%s)", r->choice[0]);
-      if (rvg_plan_call(g, 0, why, sizeof why) != 1) { printf("I could not create %s: %s\n", r->choice[0], why); break; }
-      continue;
-    }
-    /* goals */
-    rc = 0;
-    for (int i = 0; i < r->ngoal; i++) {
-      char why[512];
-      if (S->o->goals) printf("goal: %s\n", r->goal[i]);
-      int quiet = S->o->quiet && strcmp(r->goal[i], "world") && strcmp(r->goal[i], "help");
-      int k = rvg_plan_call(r->goal[i], quiet, why, sizeof why);
-      if (k != 1) {
-        if (k < 0) printf("Planner error in %s: %s\n", r->goal[i], why);
-        else if (!quiet) printf("I could not do %s.\n", r->goal[i]);  /* the planner said why */
-        else printf("I could not do %s%s%s\n", r->goal[i], why[0] ? ": " : ".", why);
-        rc = -1;
-        break;
-      }
-    }
-    if (rc == 0) {
-      if (r->ngoal > 0 && !S->o->goals && !S->o->quiet) printf("OK.\n");   /* as SHRDLU answers a command */
-      rvg_pragma_done(&S->d, r);
-    }
-    break;
+  if (S->mode == IN_PIPE) {
+    char *l = NULL;
+    size_t cap = 0;
+    ssize_t n = getline(&l, &cap, stdin);
+    if (n < 0) { free(l); printf("%s(no answer)\n", prompt); return 0; }
+    while (n > 0 && (l[n - 1] == '\n' || l[n - 1] == '\r')) l[--n] = '\0';
+    printf("%s%s\n", prompt, l);
+    *line = l;
+    return 1;
   }
-  free(r);
-  return rc;
+  return 0;
 }
 
-/* Parse and carry out one sentence; 0 on success, -1 on failure. */
+static void print_trace(session *S, const rvg_sentence *s)
+{
+  char *buf = malloc(1 << 16);
+  if (!buf) return;
+  rvg_parse_result(&S->p, s, buf, 1 << 16);
+  printf("  %s\n", buf);
+  free(buf);
+}
+
+/* Parse one line and hand it to Pragma; 0 on success, -1 on failure. */
 static int run_sentence(session *S, const char *line)
 {
-  rvg_sentence s;
   if (strspn(line, " \t\r\n") == strlen(line)) return 0;
   const char *t = line + strspn(line, " \t");
   if (!strncmp(t, "?-", 2)) {          /* a Prolog goal for the planner */
-    char goal[4096], why[512];
-    snprintf(goal, sizeof goal, "%s", t + 2);
-    size_t n = strlen(goal);
+    size_t n = strlen(t + 2);
+    char *goal = malloc(n + 1);
+    if (!goal) return -1;
+    memcpy(goal, t + 2, n + 1);
     while (n && (goal[n - 1] == ' ' || goal[n - 1] == '.' || goal[n - 1] == '\n')) goal[--n] = '\0';
-    int k = rvg_plan_call(goal, 0, why, sizeof why);
-    if (k == 1) printf("yes\n");
-    else if (k == 0) printf("no%s%s\n", why[0] ? ": " : "", why);
-    else printf("Prolog error: %s\n", why);
-    return k == 1 ? 0 : -1;
+    int st = rvg_plan_goal_text(goal);
+    free(goal);
+    return st == RVG_PLAN_OK ? 0 : -1;
   }
+  rvg_sentence s;
   if (rvg_sentence_split(&s, S->x, line) < 0) { printf("out of memory\n"); return -1; }
   S->p.trace = S->o->trace ? stdout : NULL;
-  int st = rvg_parse_run(&S->p, &s);
-  int rc = 0;
-  if (st != RVG_OK) {
-    if (st == RVG_UNKNOWN) printf("I don't know the word \"%s\".\n", s.word[S->p.unknown]);
-    else {
-      char *buf = malloc(8192);
-      if (buf) {
-        rvg_parse_result(&S->p, &s, buf, 8192);
-        printf("I don't understand that sentence. (%s)\n", buf);
-        free(buf);
-      }
-    }
-    rvg_sentence_free(&s);
-    return -1;
-  }
-  rvg_clause *cl = malloc(sizeof *cl * 8);
-  if (!cl) { rvg_sentence_free(&s); return -1; }
-  int n = rvg_pragma_clauses(&S->p, &s, cl, 8);
-  if (S->o->trace) {
-    char *buf = malloc(8192);
-    if (buf) { rvg_parse_result(&S->p, &s, buf, 8192); printf("  %s\n", buf); free(buf); }
-    for (int i = 0; i < n; i++) print_frames(&cl[i], i);
-  }
-  for (int i = 0; i < n && rc == 0 && !S->quit; i++) rc = run_clause(S, &cl[i]);
-  free(cl);
+  rvg_parse_run(&S->p, &s);
+  if (S->o->trace) print_trace(S, &s);
+  int st = rvg_plan_line(line, &S->p, &s);
   rvg_sentence_free(&s);
   fflush(stdout);
-  return rc;
+  if (st == RVG_PLAN_QUIT) { S->quit = 1; return 0; }
+  return st == RVG_PLAN_OK ? 0 : -1;
 }
 
 static int open_session(session *S, const rvg_options *o)
 {
   memset(S, 0, sizeof *S);
   S->o = o;
-  S->d.port = o->port;
+  S->mode = o->ncmds ? IN_ARGS : isatty(0) ? IN_TTY : IN_PIPE;
   if (rvg_shell_load(o, &S->g, &S->x) < 0) return -1;
   if (rvg_parse_init(&S->p, S->g, S->x, o->strategy) < 0) return -1;
   char buf[PATH_MAX], dir[PATH_MAX], err[1024];
@@ -242,11 +173,12 @@ static int open_session(session *S, const rvg_options *o)
   snprintf(dir, sizeof dir, "%s", buf);
   char *slash = strrchr(dir, '/');
   if (slash) *slash = '\0'; else strcpy(dir, ".");
-  err[0] = '\0';
-  if (rvg_plan_open(o->argv0, dir, err, sizeof err) < 0) {
+  if (rvg_plan_open(o->argv0, dir, read_answer, S, err, sizeof err) < 0) {
     fprintf(stderr, "rvg: cannot start the planner (%s): %s\n", buf, err);
     return -1;
   }
+  rvg_plan_opts po = { o->goals, o->quiet, S->mode != IN_ARGS, o->port };
+  if (rvg_plan_options(&po) < 0) { fprintf(stderr, "rvg: cannot set Pragma's options\n"); return -1; }
   return 0;
 }
 
@@ -262,38 +194,32 @@ int rvg_shell_run(const rvg_options *o)
 {
   session S;
   int failed = 0;
-  char why[512];
+  char why[1024];
   if (open_session(&S, o) < 0) return 2;
-  S.interactive = o->ncmds == 0 && isatty(0);
-  const char *aa = o->answer == 'y' ? "autoAnswer(yes)" : o->answer == 'n' ? "autoAnswer(no)"
-                 : S.interactive ? "autoAnswer(ask)" : "autoAnswer(yes)";
-  if (rvg_plan_call(aa, 1, why, sizeof why) != 1) fprintf(stderr, "rvg: %s: %s\n", aa, why);
-  if (o->world) {
-    char g[PATH_MAX + 32];
-    snprintf(g, sizeof g, "initialize('%s')", o->world);
-    if (rvg_plan_call(g, 1, why, sizeof why) != 1) {
-      fprintf(stderr, "rvg: cannot load world %s: %s\n", o->world, why);
-      close_session(&S);
-      return 2;
-    }
+  /* The planner's own y/n questions: asked (on a terminal or a pipe, the
+  ** next line answers) unless --yes/--no; -c sentences are not answers. */
+  const char *aa = o->answer == 'y' ? "yes" : o->answer == 'n' ? "no"
+                 : S.mode == IN_ARGS ? "yes" : "ask";
+  if (!rvg_plan_set("autoAnswer", aa, why, sizeof why)) fprintf(stderr, "rvg: autoAnswer(%s): %s\n", aa, why);
+  if (o->world && !rvg_plan_world(o->world, why, sizeof why)) {
+    fprintf(stderr, "rvg: cannot load world %s%s%s\n", o->world, why[0] ? ": " : "", why);
+    close_session(&S);
+    return 2;
   }
   if (o->port) {
-    char g[600];
-    snprintf(g, sizeof g, "robotPort('%s')", o->port);
-    if (rvg_plan_call(g, 0, why, sizeof why) != 1 || rvg_plan_call("connected(yes)", 0, why, sizeof why) != 1) {
+    if (!rvg_plan_set("robotPort", o->port, why, sizeof why) ||
+        !rvg_plan_set("connected", "yes", why, sizeof why)) {
       printf("Cannot connect the robot on %s: %s\n", o->port, why);
       failed = 1;
     }
   }
-  if (o->ncmds) {
+  if (S.mode == IN_ARGS) {
     for (int i = 0; i < o->ncmds && !S.quit; i++) {
       if (o->echo) printf("> %s\n", o->cmds[i]);
-      if (o->reset && rvg_plan_call("initialize", 1, why, sizeof why) != 1)
-        printf("cannot re-initialize the world: %s\n", why);
-      if (o->reset) S.d.it[0] = '\0';
+      if (o->reset && rvg_plan_reset() < 0) printf("cannot re-initialize the world\n");
       if (run_sentence(&S, o->cmds[i]) < 0) failed = 1;
     }
-  } else if (S.interactive) {
+  } else if (S.mode == IN_TTY) {
     char hist[PATH_MAX];
     const char *home = getenv("HOME");
     snprintf(hist, sizeof hist, "%s/.rvg_history", home ? home : ".");
@@ -306,6 +232,7 @@ int rvg_shell_run(const rvg_options *o)
       run_sentence(&S, line);
       free(line);
     }
+    if (!S.quit) printf("\n");
     write_history(hist);
   } else {                           /* sentences on a pipe */
     char *line = NULL;

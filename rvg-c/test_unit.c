@@ -1,11 +1,12 @@
 /*
-** test_unit.c -- cmocka unit tests: vectors, loaders, parser, Pragma.
+** test_unit.c -- cmocka unit tests: vectors, loaders, parser, lexicon.
 **
 ** The pure modules are tested here without Prolog: the thesis's own
 ** vector example (with its misprint corrected), vectors wider than a
 ** machine word, loader errors with file:line:column, both strategies on
 ** a small grammar, the robot grammar and lexicon from ../lexicon, and
-** Denote/Interpret against a world snapshot given as text.
+** the closest-word suggestions.  Pragma is Prolog (prolog/pragma.pl) and
+** is tested through rvg (tests/rvg/) and plunit (tests/prolog/).
 */
 #include <stdarg.h>
 #include <stddef.h>
@@ -19,8 +20,6 @@
 #include "syn.h"
 #include "lex.h"
 #include "parse.h"
-#include "world.h"
-#include "pragma.h"
 
 /* ---------------------------------------------------------- vectors */
 
@@ -297,116 +296,21 @@ static void coordinates(void **st)
   rvg_sentence_free(&s);
 }
 
-static const char *world0 =
-  "obj part1 5 5 0 -90 0 1 1 1 1 colour=red shape=cube size=small\n"
-  "obj part2 5 -5 0 -90 0 1.5 1.5 1.5 1.5 colour=green shape=cube size=medium\n"
-  "obj part3 8 0 0 -90 0 2 4 2 1 colour=blue shape=block size=large\n"
-  "arm 5 0 0 -90 0 0\n"
-  "holding nothing\n";
-
-/* Parse text with the robot grammar and interpret its first clause. */
-static void interp(rvg_pragma *d, const char *text, const char *world, int strat, rvg_interp *r)
-{
-  rvg_parser p;
-  rvg_sentence s;
-  rvg_world w;
-  static rvg_clause cl[4];
-  assert_int_equal(rvg_world_read(&w, world), 0);
-  assert_int_equal(rvg_parse_init(&p, RG, RX, strat), 0);
-  rvg_sentence_split(&s, RX, text);
-  int st = rvg_parse_run(&p, &s);
-  if (st != RVG_OK) fprintf(stderr, "no parse: %s\n", text);
-  assert_int_equal(st, RVG_OK);
-  assert_true(rvg_pragma_clauses(&p, &s, cl, 4) >= 1);
-  rvg_pragma_interpret(d, &cl[0], &w, r);
-  rvg_sentence_free(&s);
-  rvg_parse_free(&p);
-}
-
-static void expect_goal(const char *text, const char *g0)
-{
-  for (int strat = 0; strat < 2; strat++) {
-    rvg_pragma d;
-    rvg_interp r;
-    memset(&d, 0, sizeof d);
-    interp(&d, text, world0, strat, &r);
-    if (r.kind != RVG_P_GOALS) fprintf(stderr, "%s -> %s\n", text, r.text);
-    assert_int_equal(r.kind, RVG_P_GOALS);
-    assert_string_equal(r.goal[0], g0);
-  }
-}
-
-static void interpret_tasks(void **st)
+static void suggestions(void **st)
 {
   (void)st;
-  expect_goal("stack part1 on part2 on part3 at 3 3 0", "stack(part1,part2,part3,[3,3,0])");
-  expect_goal("assemble part1 and part2 at 8 0 0", "assemble(part1,part2,[8,0,0])");
-  expect_goal("put the red block on the green one", "putOn(part1,part2)");
-  expect_goal("move the arm to 5 5 5", "moveArm([5,5,5])");
-  expect_goal("rotate the gripper 90 degrees", "rotateGripper(90)");
-  expect_goal("open the gripper", "unGrip");
-  expect_goal("remove part2", "remove(part2)");
-  expect_goal("insert a blue cube called part4 at 3 3 0", "insert(part4,[3,3,0],[1.5,1.5,1.5])");
-  expect_goal("save the moves", "saveMoves(yes)");
-  expect_goal("connect the robot", "connected(yes)");
-  expect_goal("put the big block at (2, 5, 0)", "fetchFromTo(part3,[2,5,0])");
-}
-
-static void denote_cases(void **st)
-{
-  (void)st;
-  rvg_pragma d;
-  rvg_interp r;
-  memset(&d, 0, sizeof d);
-  interp(&d, "pick up the cube", world0, RVG_QUEUE, &r);      /* indefinite? no: the */
-  assert_int_equal(r.kind, RVG_P_ASK_WHICH);
-  assert_int_equal(r.nchoice, 2);
-  assert_string_equal(r.text, "Which cube do you mean: part1 or part2?");
-  snprintf(d.chosen, sizeof d.chosen, "part2");
-  interp(&d, "pick up the cube", world0, RVG_QUEUE, &r);
-  assert_int_equal(r.kind, RVG_P_GOALS);
-  assert_string_equal(r.goal[0], "fetch(part2)");
-  rvg_pragma_done(&d, &r);
-  interp(&d, "remove it", world0, RVG_QUEUE, &r);
-  assert_string_equal(r.goal[0], "remove(part2)");
-  interp(&d, "pick up the yellow cube", world0, RVG_QUEUE, &r);
-  assert_int_equal(r.kind, RVG_P_ERROR);
-  assert_string_equal(r.text, "I don't see any yellow cube.");
-  interp(&d, "pick up part9", world0, RVG_QUEUE, &r);
-  assert_int_equal(r.kind, RVG_P_ASK_CREATE);
-  assert_string_equal(r.choice[0], "part9");
-  memset(&d, 0, sizeof d);
-  interp(&d, "remove it", world0, RVG_QUEUE, &r);
-  assert_int_equal(r.kind, RVG_P_ERROR);
-}
-
-static void questions(void **st)
-{
-  (void)st;
-  const char *stacked =
-    "obj part1 3 3 0 -90 0 1 1 1 1 colour=red shape=cube size=small\n"
-    "obj part2 3 3 2 -90 0 1.5 1.5 1.5 1.5 colour=green shape=cube size=medium\n"
-    "obj part3 3 3 1 -90 0 2 4 2 1 colour=blue shape=block size=large\n"
-    "arm 3 3 5 -90 0 3\nholding nothing\n";
-  rvg_pragma d;
-  rvg_interp r;
-  memset(&d, 0, sizeof d);
-  interp(&d, "what is on part3?", stacked, RVG_QUEUE, &r);
-  assert_string_equal(r.text, "part2 is on part3.");
-  interp(&d, "is part2 on part1?", stacked, RVG_BACKTRACK, &r);
-  assert_string_equal(r.text, "No, part2 is on part3.");
-  interp(&d, "how many parts are on the table?", stacked, RVG_QUEUE, &r);
-  assert_string_equal(r.text, "1: part1.");
-  interp(&d, "where is the green cube?", stacked, RVG_QUEUE, &r);
-  assert_string_equal(r.text, "part2 is at [3,3,2], on part3.");
-  interp(&d, "what colour is part3?", stacked, RVG_QUEUE, &r);
-  assert_string_equal(r.text, "part3 is blue.");
-  interp(&d, "which parts are red?", stacked, RVG_BACKTRACK, &r);
-  assert_string_equal(r.text, "part1.");
-  interp(&d, "what is the gripper holding?", stacked, RVG_QUEUE, &r);
-  assert_string_equal(r.text, "The gripper is holding nothing.");
-  interp(&d, "what is under part2?", stacked, RVG_QUEUE, &r);
-  assert_string_equal(r.text, "part3 is under part2.");
+  char out[3][64];
+  int n = rvg_lex_suggest(RX, "pik", out, 3);
+  assert_true(n >= 1);
+  assert_string_equal(out[0], "pick");
+  n = rvg_lex_suggest(RX, "gren", out, 3);
+  assert_true(n >= 1);
+  assert_string_equal(out[0], "green");
+  assert_int_equal(rvg_lex_suggest(RX, "xyzzyq", out, 3), 0);
+  char longw[300];
+  memset(longw, 'a', sizeof longw - 1);
+  longw[sizeof longw - 1] = '\0';
+  assert_int_equal(rvg_lex_suggest(RX, longw, out, 3), 0);   /* no overflow */
 }
 
 static void semantics_reject(void **st)
@@ -429,19 +333,6 @@ static void semantics_reject(void **st)
   }
 }
 
-static void world_read(void **st)
-{
-  (void)st;
-  rvg_world w;
-  assert_int_equal(rvg_world_read(&w, world0), 0);
-  assert_int_equal(w.n, 3);
-  assert_string_equal(rvg_world_attr(&w.obj[2], "shape"), "block");
-  assert_int_equal(rvg_world_read(&w, "obj broken\n"), -1);
-  char b[64];
-  double p[3] = { 3.75, -4.25, 0 };
-  rvg_world_fmt_pos(p, b, sizeof b);
-  assert_string_equal(b, "[3.75,-4.25,0]");
-}
 
 int main(void)
 {
@@ -453,16 +344,13 @@ int main(void)
     cmocka_unit_test(syn_errors),
     cmocka_unit_test(lex_errors),
     cmocka_unit_test(parse_both),
-    cmocka_unit_test(world_read),
     cmocka_unit_test(fuzz_regressions),
   };
   const struct CMUnitTest robot[] = {
     cmocka_unit_test(morphology),
     cmocka_unit_test(coordinates),
-    cmocka_unit_test(interpret_tasks),
-    cmocka_unit_test(denote_cases),
-    cmocka_unit_test(questions),
     cmocka_unit_test(semantics_reject),
+    cmocka_unit_test(suggestions),
   };
   int f = cmocka_run_group_tests_name("rvg core", core, NULL, NULL);
   f += cmocka_run_group_tests_name("rvg robot language", robot, robot_setup, robot_teardown);

@@ -23,16 +23,18 @@ part3 is located at: [3,3,0], oriented: [-90,0,2],
 The arm is located at: [3, 3, 5], Pitch=-90, Roll=0, Grip=3.
 
 The gripper is holding: nothing.
+yes
 W
 for s in "stack part1 on part2 on part3 at 3 3 0" \
          "Stack the small red cube on the green cube on the big blue block at [3,3,0]." \
          "please stack part1 on part2 on part3 at (3, 3, 0)"; do
-  "$RVG" --world "$ROOT/tests/worlds/appendix_f.pl" --quiet -c "$s" -c "show the world" > "$tmp.out" 2>&1
+  "$RVG" --world "$ROOT/tests/worlds/appendix_f.pl" --quiet -c "$s" -c "?- world" > "$tmp.out" 2>&1
   check "Appendix F: $s" "$tmp.f" "$tmp.out"
 done
 # 2. The assembly of 3.2.4 in English = the planner's goal typed in Prolog.
 ( cd "$ROOT" && swipl -q -g "create_prolog_flag(rvg_embedded,true,[]),use_module(prolog/planner),autoAnswer(yes),with_output_to(string(_),assemble(part1,part2,[8,0,0])),world" -t halt ) > "$tmp.want" 2>&1
-"$RVG" --quiet -c "assemble part1 and part2 at 8 0 0" -c "show the world" > "$tmp.out" 2>&1
+echo yes >> "$tmp.want"
+"$RVG" --quiet -c "assemble part1 and part2 at 8 0 0" -c "?- world" > "$tmp.out" 2>&1
 check "assemble in English = assemble/3 in Prolog" "$tmp.want" "$tmp.out"
 # 3. Conjoined commands and "it", then questions about the result.
 "$RVG" --quiet -c "pick up part3 and put it at 2 5 0" -c "where is part3?" -c "what is the gripper holding?" > "$tmp.out" 2>&1
@@ -130,8 +132,7 @@ fi
 printf '%s\n' "OK." > "$tmp.want"
 check "a silent command is answered OK." "$tmp.want" "$tmp.out"
 "$RVG" -c "stack part1 on part2 on part1 at 3 3 0" > "$tmp.out" 2>&1
-printf '%s\n' "Task failed: part1 and part2 and part1 are not unique! Aborting." \
-  "I could not do stack(part1,part2,part1,[3,3,0])." > "$tmp.want"
+printf '%s\n' "I cannot stack part1 on part2 on part1 at [3,3,0]: part1 and part2 and part1 are not unique! Aborting. Nothing was done." > "$tmp.want"
 check "a failure is explained once" "$tmp.want" "$tmp.out"
 rm -f "$tmp".*
 cd / && rm -rf "$WORK"

@@ -1,0 +1,1424 @@
+/*  pragma.pl -- Pragma (thesis §4.1.2): Denote and Interpret, in Prolog.
+
+    The thesis's open problem (§4.1.3) was two world models: Pragma's, with
+    colours and sizes, and the planner's, with positions, kept in step by
+    files.  Here there is one: Pragma reads the planner's world term
+    (world.pl) directly, so "on", "on the table", "in the air" and a part's
+    size (with its rotation) mean exactly what they mean to the planner.
+
+    The C side (rvg-c/) keeps the RVG engine, the tokenizer, the libedit
+    shell and the Editor.  For every input line it builds one term with
+    SWI-Prolog's foreign interface and calls pragma_line/2:
+
+        input(Text, Tokens, Result)
+          Text    the line as typed (a string)
+          Tokens  [t(Token, Stem, Attrs), ...]   Attrs: [Key-Value, ...] of
+                  the token's first lexicon entry ([] when unknown)
+          Result  parse(Frames)                 the accepted path's CPSR
+                  unknown(Index, Suggestions)   token Index is not a word
+                  fail(WordIndex, Trace)        no parse; WordIndex is the
+                                                first word no path took
+          Frames  [frame(Role, Words), ...]     in CPSR order; Role is the
+                  grammar's `open` role (act, np, pp, ...), `and` between
+                  clauses, `end` after a sentence's final punctuation
+          Words   [w(Token, Stem, Suffix, Production, Attrs), ...]
+
+    Nothing the user typed is ever turned into goal text: names, numbers
+    and coordinates are atoms and numbers inside terms.
+
+    A request is done whole or refused whole.  pragma_line/2 first
+    interprets every clause against a rehearsal of the world: each clause
+    is read, denoted and interpreted against the world as the clauses
+    before it will have left it, and its planner goals are run with
+    motion_rehearse/1 (no arm, no listeners, no MOVES.MIC).  Only when the
+    whole request succeeds in rehearsal does anything move; otherwise the
+    user is told which step would fail and why, and nothing is done.
+
+    The pure core, interpret/5, maps one clause, a world and a discourse
+    state to an outcome; the driver does the talking.  The questions back
+    ("Which cube do you mean?", "Shall I create it?") read the next input
+    line through the line reader (pragma_set_line_reader/1): in rvg that is
+    the shell's own input, so a question is answered the same way whether
+    a person types or a script pipes.
+*/
+
+:- module(pragma,
+          [ pragma_line/2,                % +Input, -Status
+            pragma_options/1,             % +Options
+            pragma_set_line_reader/1,     % :Reader
+            pragma_reset_discourse/0,
+            pragma_reset/0,
+            pragma_set_start_world/1,     % +World
+            pragma_world/1,               % +File
+            pragma_goal_text/2,           % +Text, -Status
+            clauses/2,                    % +Frames, -Clauses
+            interpret/5,                  % +Clause, +World, +D0, -D, -Outcome
+            part_support/3,               % +World, +Name, -Support
+            goal_line/2                   % +Goal, -Text
+          ]).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module(library(error)).
+:- use_module(library(readutil)).
+:- use_module(world).
+:- use_module(render).
+:- use_module(motion).
+:- use_module(ask).
+:- use_module(planner).
+
+:- meta_predicate pragma_set_line_reader(2).
+
+:- dynamic
+    option_/2,              % goals, quiet, port
+    discourse_/1,           % the discourse state between lines
+    reader_/1,              % how a question reads its answer
+    start_world_/1.         % the world "reset the world" returns to
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Options and state
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  pragma_options(+Options) is det.
+%
+%   goals(Bool): print "goal: G" before each planner goal and "answer: "
+%   before answers; quiet(Bool): hide the planner's own report; port(Atom):
+%   the robot port "connect the robot" uses.
+pragma_options(Os) :-
+    must_be(list, Os),
+    forall(member(O, Os),
+           (   O =.. [K, V], memberchk(K, [goals, quiet, port, answers])
+           ->  retractall(option_(K, _)), assertz(option_(K, V))
+           ;   domain_error(pragma_option, O)
+           )).
+
+option(K, V) :- ( option_(K, V0) -> V = V0 ; default_option(K, V) ).
+default_option(goals, false).
+default_option(quiet, false).
+default_option(port, none).
+default_option(answers, true).
+
+%!  pragma_set_line_reader(:Reader) is det.
+%
+%   call(Reader, Prompt, Line) prints Prompt and reads one line as a
+%   string, or unifies Line with end_of_file.
+pragma_set_line_reader(R) :-
+    retractall(reader_(_)), assertz(reader_(R)).
+
+read_answer_line(Prompt, Line) :-
+    (   reader_(R) -> call(R, Prompt, Line)
+    ;   format("~w", [Prompt]), flush_output,
+        read_line_to_string(user_input, Line)
+    ).
+
+%!  pragma_world(+File) is semidet.
+%
+%   Loads a world file with the planner's initialize/1 (its report hidden
+%   when quiet) and makes it the world "reset the world" returns to.
+pragma_world(File) :-
+    (   option(quiet, true)
+    ->  with_output_to(string(Out), ( planner:initialize(File) -> Ok = true ; Ok = false )),
+        ( Ok == true -> true ; format(user_error, "~s", [Out]), fail )
+    ;   planner:initialize(File)
+    ),
+    current_world(W), pragma_set_start_world(W).
+
+%!  pragma_set_start_world(+W) is det.  What "reset the world" restores.
+pragma_set_start_world(W) :-
+    retractall(start_world_(_)), assertz(start_world_(W)).
+
+start_world(W) :-
+    (   start_world_(W0) -> W = W0 ; world_initial(W) ).
+
+discourse(D) :- ( discourse_(D0) -> D = D0 ; empty_discourse(D) ).
+set_discourse(D) :- retractall(discourse_(_)), assertz(discourse_(D)).
+
+%!  pragma_reset is det.  The start world again, and "it" forgotten.
+pragma_reset :-
+    start_world(W), set_world(W),
+    retractall(planner:motionCommand(_,_,_)),
+    pragma_reset_discourse.
+
+%!  pragma_reset_discourse is det.  Forget what "it" was.
+pragma_reset_discourse :- retractall(discourse_(_)).
+
+%   d(It, Chosen): It is the object "it" refers to (or none); Chosen the
+%   answers already given to "which one?" questions in this request.
+empty_discourse(d(none, [])).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Clauses: the CPSR frames split where a new clause starts
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  clauses(+Frames, -Clauses) is det.
+%
+%   A clause ends at an `and` frame (ANDCL: "and", ",", "then") and at an
+%   `end` frame (a sentence's final "." or "?", so several sentences on
+%   one line are several clauses).  Gapping ("put part1 on part2 and part5
+%   on part6") is one CPSR clause whose second half repeats the verb; it
+%   is split in items/2.
+clauses(Frames, Clauses) :-
+    split_frames(Frames, [], Clauses0),
+    exclude(==([]), Clauses0, Clauses).
+
+split_frames([], Cur, [C]) :- reverse(Cur, C).
+split_frames([frame(R, _)|Fs], Cur, [C|Cs]) :-
+    memberchk(R, [and, end]), !,
+    reverse(Cur, C),
+    split_frames(Fs, [], Cs).
+split_frames([F|Fs], Cur, Cs) :-
+    split_frames(Fs, [F|Cur], Cs).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Items: a clause's frames as a flat sequence of phrases
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%   verb(Task, Token) prt(P) neg there q(Q) ving(Stem) np(Words)
+%   conj prep(P) loc([X,Y,Z]) num(N) rel endrel pred(Attrs)
+clause_items(Frames, Items) :-
+    clause_items(Frames, false, Items).
+
+clause_items([], _, []).
+clause_items([frame(Role, Ws)|Fs], Q0, Items) :-
+    frame_items_(Role, Ws, Q0, Q, Is),
+    append(Is, Rest, Items),
+    clause_items(Fs, Q, Rest).
+
+frame_items_(act, Ws, true, true, Is) :- !,
+    (   Ws = [w(_, Stem, _, _, _)|_] -> Is = [ving(Stem)] ; Is = [] ).
+frame_items_(act, Ws, Q, Q, Is) :- !,
+    foldl(act_word, Ws, Is, []).
+frame_items_(q, Ws, _, true, [q(QW)|Is]) :- !,
+    (   Ws = [W0|Rest], word_attr(W0, q, QW0) -> QW = QW0 ; QW = what, Rest = Ws ),
+    exclude([w(_,_,_,P,_)]>>memberchk(P, ['COP', 'ATTACH_Q']), Rest, NPWs),
+    (   member(w(_,_,_,'NOUN',_), NPWs) -> Is = [qnp(NPWs)] ; Is = [] ).
+frame_items_(np, Ws, Q, Q, Is) :- !, prt_items(Ws, Ps), Is = [np(Ws)|Ps].
+frame_items_(pp, [W|_], Q, Q, [prep(P)]) :- !, ( word_attr(W, prep, P) -> true ; P = at ).
+frame_items_(loc, [w(Tok,_,_,_,_)|_], Q, Q, Is) :- !,
+    (   coordinate(Tok, L) -> Is = [loc(L)] ; Is = [] ).
+frame_items_(num, [W|_], Q, Q, Is) :- !,
+    (   word_number(W, N) -> Is = [num(N)] ; Is = [] ).
+frame_items_(conj, _, Q, Q, [conj]) :- !.
+frame_items_(rel, _, Q, Q, [rel]) :- !.
+frame_items_(endrel, _, Q, Q, [endrel]) :- !.
+frame_items_(neg, _, Q, Q, [neg]) :- !.
+frame_items_(there, _, Q, Q, [there]) :- !.
+frame_items_(pred, Ws, Q, Q, [pred(As)]) :- !,
+    foldl([w(_,_,_,_,A), As0, As1]>>append(As0, A, As1), Ws, [], As).
+frame_items_(_, Ws, Q, Q, Is) :- prt_items(Ws, Is).
+
+act_word(w(Tok, _, _, 'VERB', As), [verb(T, Tok)|Is], Is) :- !,
+    ( memberchk(task-T0, As) -> T = T0 ; T = none ).
+act_word(W, [prt(P)|Is], Is) :- word_attr(W, prt, P), !.
+act_word(_, Is, Is).
+
+prt_items(Ws, Ps) :-
+    findall(prt(P), ( member(W, Ws), W = w(_,_,_,'PRT',_), word_attr(W, prt, P) ), Ps).
+
+word_attr(w(_, _, _, _, As), K, V) :- memberchk(K-V, As).
+
+word_number(W, N) :-
+    (   word_attr(W, value, V), atom_number(V, N0) -> N = N0
+    ;   W = w(Tok, _, _, _, _), atom_number(Tok, N)
+    ).
+
+%!  coordinate(+Token, -Point) is semidet.
+%
+%   The tokenizer joins "8 0 0", "(8, 0, 0)" and "[8,0,0]" into the token
+%   [8,0,0]; its numbers keep every digit typed.
+coordinate(Tok, [X,Y,Z]) :-
+    atom_codes(Tok, Cs),
+    append([0'[|Body], [0']], Cs),
+    split_string(Body, ",", " ", Parts),
+    maplist([S, N]>>number_string(N, S), Parts, [X,Y,Z]).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Noun phrases
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%   np(Props, Mods): Props a list of det(D) colour(C) size(S) shape(S)
+%   kind(K) name(N) called(N) pron(P) plural many text(T); Mods a list of
+%   modifiers: rel(Prep, Target) with Target nps(NPs) or loc(P), or
+%   relpred(Attrs) ("that is red").
+np_words(Ws, np(Props, [])) :-
+    np_props(Ws, false, Props0, Text),
+    atomic_list_concat(Text, ' ', T),
+    Props = [text(T)|Props0].
+
+np_props([], _, [], []).
+np_props([w(Tok, Stem, Suf, P, As)|Ws], Called, Props, Text) :-
+    (   P == 'CALLED'
+    ->  np_props(Ws, true, Props, Text)
+    ;   P == 'NAME'
+    ->  unquote(Tok, Name),
+        (   Called == true
+        ->  Props = [called(Name)|Ps], Text = Ts
+        ;   Props = [name(Name)|Ps], Text = [Name|Ts]
+        ),
+        np_props(Ws, false, Ps, Ts)
+    ;   memberchk(P, ['DET', 'ADJ', 'NOUN', 'PRON'])
+    ->  Text = [Tok|Ts],
+        word_props(P, Stem, Suf, As, Props, Ps),
+        np_props(Ws, Called, Ps, Ts)
+    ;   np_props(Ws, Called, Props, Text)
+    ).
+
+word_props('PRON', _, _, As, [pron(P)|Ps], Ps) :- !,
+    ( memberchk(pron-P0, As) -> P = P0 ; P = it ).
+word_props('DET', _, _, As, [det(D)|Ps], Ps) :- !,
+    ( memberchk(det-D0, As) -> D = D0 ; D = the ).
+word_props(Prod, _, Suf, As, Props, Ps) :-
+    findall(Pr, ( member(K-V, As), attr_prop(K, V, Pr) ), Prs),
+    (   Prod == 'NOUN', Suf == s -> Pl = [plural] ; Pl = [] ),
+    append([Prs, Pl, Ps], Props).
+
+attr_prop(colour, V, colour(V)).
+attr_prop(size, V, size(V)).
+attr_prop(shape, V, shape(V)).
+attr_prop(kind, V, kind(V)).
+attr_prop(q, many, many).
+
+%   'widget' and "a);x" are names; the quotes are not part of them.
+unquote(Tok, Name) :-
+    atom_codes(Tok, Cs),
+    (   Cs = [Q|Rest], memberchk(Q, `'"`), append(Inner, [Q], Rest)
+    ->  atom_codes(Name, Inner)
+    ;   Name = Tok
+    ).
+
+np_prop(np(Ps, _), P) :- memberchk(P, Ps).
+np_text(np(Ps, _), T) :- ( memberchk(text(T0), Ps) -> T = T0 ; T = '' ).
+np_kind(NP, K) :- ( np_prop(NP, kind(K0)) -> K = K0 ; K = part ).
+np_is_part(NP) :- np_kind(NP, K), memberchk(K, [part]).
+np_add_mod(np(Ps, Ms0), M, np(Ps, Ms)) :- append(Ms0, [M], Ms).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   The form of a clause
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%   command(Task, Verb, Prts, Neg, Args): Args in order, each
+%     obj(NPs)                 the verb's object(s), "A and B" a list
+%     pp(Prep, nps(NPs))       a prepositional phrase with noun phrases
+%     pp(Prep, loc(P)) pp(Prep, num(N)) pp(Prep, none)
+%     loc(P) num(N)            a coordinate or number right after the verb
+%   question(Q, QNP, Subj, Preds, Exist): Q what/where/which/how/is; QNP
+%     the noun phrase after the question word ("which parts", "what
+%     colour"); Subj the subject NP list or none; Preds a list of pred(As),
+%     pp(Prep, Arg), ving(V, Obj); Exist true for "is there ...".
+clause_form(Frames, Forms) :-
+    clause_items(Frames, Items0),
+    (   Items0 = [neg|Items1] -> Neg = true ; Items1 = Items0, Neg = false ),
+    exclude(==(neg), Items1, Items2),
+    (   memberchk(q(_), Items2)
+    ->  question_form(Items2, F), Forms = [F]
+    ;   command_forms(Items2, Neg, Forms)
+    ).
+
+command_forms(Items, Neg, Forms) :-
+    partition([I]>>(I = verb(_,_) ; I = prt(_)), Items, VIs, Rest),
+    (   member(verb(T, V), VIs) -> true ; T = none, V = '' ),
+    findall(P, member(prt(P), VIs), Prts),
+    phrase(args(Args), Rest),
+    gap_split(Args, Argss),
+    maplist([As, command(T, V, Prts, Neg, As)]>>true, Argss, Forms).
+
+%   A clause whose PP object list "B and C" is followed by another PP is
+%   gapping: "put A on B and C on D" is "put A on B" and "put C on D".
+gap_split(Args, [Args1|Rest]) :-
+    append(Pre, [pp(P, nps([B,C|Cs]))|Post], Args),
+    Post = [pp(_, _)|_], !,
+    append(Pre, [pp(P, nps([B]))], Args1),
+    gap_split([obj([C|Cs])|Post], Rest).
+gap_split(Args, [Args]).
+
+args([A|As]) --> an_arg(A), !, args(As).
+args([]) --> [].
+args([]) --> [_], args(_).              % a stray item: ignored
+
+an_arg(obj(NPs)) --> nps(NPs).
+an_arg(pp(P, Obj)) --> [prep(P)], pp_object(Obj).
+an_arg(loc(L)) --> [loc(L)].
+an_arg(num(N)) --> [num(N)].
+
+pp_object(nps(NPs)) --> nps(NPs), !.
+pp_object(loc(L)) --> [loc(L)], !.
+pp_object(num(N)) --> [num(N)], !.
+pp_object(none) --> [].
+
+nps([NP|NPs]) -->
+    [np(Ws)], { np_words(Ws, NP0) },
+    rel_clause(NP0, NP),
+    (   [conj] -> nps(NPs) ; { NPs = [] } ).
+
+rel_clause(NP0, NP) -->
+    [rel], !, rel_body(NP0, NP1), ( [endrel] -> [] ; [] ), { NP = NP1 }.
+rel_clause(NP, NP) --> [].
+
+rel_body(NP0, NP) --> [pred(As)], !, { np_add_mod(NP0, relpred(As), NP) }.
+rel_body(NP0, NP) --> [prep(P)], pp_object(Obj), !, { np_add_mod(NP0, rel(P, Obj), NP) }.
+rel_body(NP, NP) --> [].
+
+question_form(Items, question(Q, QNP, Subj, Preds, Exist)) :-
+    Items = [q(Q)|Rest0],
+    (   Rest0 = [qnp(Ws)|Rest1]
+    ->  np_words(Ws, QNP), Rest2 = Rest1
+    ;   QNP = none, Rest2 = Rest0
+    ),
+    (   select(there, Rest2, Rest3) -> Exist = true ; Exist = false, Rest3 = Rest2 ),
+    (   phrase(nps(S), Rest3, Rest4) -> Subj = S ; Subj = none, Rest4 = Rest3 ),
+    phrase(preds(Preds), Rest4).
+
+preds([pred(As)|Ps]) --> [pred(As)], !, preds(Ps).
+preds([pp(P, O)|Ps]) --> [prep(P)], pp_object(O), !, preds(Ps).
+preds([ving(V, O)|Ps]) --> [ving(V)], !, ( nps(O0) -> { O = O0 } ; { O = none } ), preds(Ps).
+preds(Ps) --> [_], !, preds(Ps).
+preds([]) --> [].
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Denote: noun phrases to objects of the world
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  part_support(+W, +Name, -Support) is det.
+%
+%   in_gripper, on_table, on(Other) or air: what holds Name up, by the
+%   planner's own geometry (rotation included).
+part_support(W, N, S) :-
+    (   world_held(W, N) -> S = in_gripper
+    ;   world_object(W, N, [_,_,Z], _, _), same_number(Z, 0) -> S = on_table
+    ;   world_rests_on(W, N, B) -> S = on(B)
+    ;   S = air
+    ).
+
+support_text(in_gripper, 'in the gripper').
+support_text(on_table, 'on the table').
+support_text(on(B), T) :- format(atom(T), "on ~w", [B]).
+support_text(air, 'in the air').
+
+on_table(W, N) :- part_support(W, N, on_table).
+
+%   rel_holds(+W, +Prep, +A, +B): A stands in relation Prep to B.
+rel_holds(W, on, A, B) :- \+ world_held(W, A), world_rests_on(W, A, B).
+rel_holds(W, under, A, B) :- \+ world_held(W, B), world_rests_on(W, B, A).
+rel_holds(W, P, A, B) :- memberchk(P, [at, in, with]), rel_holds(W, on, A, B).
+
+at_point(W, N, P) :- world_object(W, N, L, _, _), same_point(L, P).
+
+attr_value(W, N, K, V) :- world_object_attrs(W, N, As), memberchk(K-V, As).
+
+%!  np_matches(+W, +NP, +Name, +Depth) is semidet.
+np_matches(W, NP, N, Depth) :-
+    world_object(W, N, _, _, _),
+    (   np_prop(NP, name(Nm)) -> N == Nm ; np_is_part(NP) ),
+    forall(( member(K, [colour, size, shape]), P =.. [K, V], np_prop(NP, P) ),
+           attr_value(W, N, K, V)),
+    NP = np(_, Mods),
+    forall(member(M, Mods), mod_holds(W, M, N, Depth)).
+
+mod_holds(W, relpred(As), N, _) :-
+    forall(( member(K-V, As), memberchk(K, [colour, size, shape]) ), attr_value(W, N, K, V)).
+mod_holds(W, rel(_, loc(P)), N, _) :- at_point(W, N, P).
+mod_holds(_, rel(_, none), _, _).
+mod_holds(_, rel(_, num(_)), _, _) :- fail.
+mod_holds(W, rel(Prep, nps([T|_])), N, Depth) :-
+    Depth < 4,
+    (   np_kind(T, table)
+    ->  Prep \== under, on_table(W, N)
+    ;   D1 is Depth + 1,
+        np_candidates(W, T, D1, Bs),
+        member(B, Bs), rel_holds(W, Prep, N, B), !
+    ).
+
+np_candidates(W, NP, Depth, Ns) :-
+    world_objects(W, All),
+    include([N]>>np_matches(W, NP, N, Depth), All, Ns).
+
+%!  denote(+W, +D, +NP, -Ref) is det.
+%
+%   Ref is one(Name), set(Names), special(Kind) or a problem:
+%   no_it, create(Name), none(Text), which(Text, Names), not_rel(...).
+denote(W, d(It, Chosen), NP, Ref) :-
+    (   np_prop(NP, pron(it))
+    ->  ( It \== none, world_object(W, It, _, _, _) -> Ref = one(It) ; Ref = no_it )
+    ;   np_prop(NP, pron(P))
+    ->  Ref = special(P)
+    ;   \+ np_is_part(NP)
+    ->  np_kind(NP, K), Ref = special(K)
+    ;   np_candidates(W, NP, 0, Ns),
+        denote_(W, NP, Ns, Chosen, Ref)
+    ).
+
+denote_(W, NP, [], _, Ref) :- !,
+    (   np_prop(NP, name(N)), \+ world_object(W, N, _, _, _)
+    ->  Ref = create(N)
+    ;   np_prop(NP, name(N)), NP = np(_, [M|_])
+    ->  mod_text(M, MT), Ref = not_rel(N, MT)
+    ;   np_description(NP, T), Ref = none(T)
+    ).
+denote_(_, NP, Ns, _, set(Ns)) :- ( np_prop(NP, plural) ; np_prop(NP, many) ), !.
+denote_(_, _, [N], _, one(N)) :- !.
+denote_(_, NP, [N|_], _, one(N)) :- np_prop(NP, det(a)), !.
+denote_(_, _, Ns, Chosen, one(N)) :- member(N, Chosen), memberchk(N, Ns), !.
+denote_(_, NP, Ns, _, which(T, Ns)) :- np_head_text(NP, T).
+
+np_head_text(NP, T) :-
+    np_text(NP, T0), atomic_list_concat(Ws0, ' ', T0),
+    ( Ws0 = [the|Ws] -> true ; Ws = Ws0 ),
+    atomic_list_concat(Ws, ' ', T).
+
+np_description(NP, T) :-
+    np_head_text(NP, H0),
+    atomic_list_concat(Ws0, ' ', H0),
+    ( Ws0 = [a|Ws] -> true ; Ws0 = [an|Ws] -> true ; Ws = Ws0 ),
+    atomic_list_concat(Ws, ' ', H),
+    NP = np(_, Mods),
+    maplist(mod_text, Mods, MTs),
+    atomic_list_concat([H|MTs], ' ', T).
+
+mod_text(rel(P, nps([T|_])), X) :- !, np_text(T, TT), format(atom(X), "~w ~w", [P, TT]).
+mod_text(rel(P, loc(L)), X) :- !, list_text(L, LT), format(atom(X), "~w ~w", [P, LT]).
+mod_text(relpred(As), X) :- !,
+    findall(V, ( member(K-V, As), memberchk(K, [colour, size, shape]) ), Vs),
+    atomic_list_concat([that, is|Vs], ' ', X).
+mod_text(_, '').
+
+%!  one_part(+W, +D, +NP, -Name, -Problem) is det.
+%   Name is the one part NP denotes, or Problem an outcome explaining why not.
+one_part(W, D, NP, Name, Problem) :-
+    denote(W, D, NP, Ref),
+    ref_one(Ref, Name, Problem).
+
+ref_one(one(N), N, none) :- !.
+ref_one(set([N]), N, none) :- !.
+ref_one(set(_), _, error('I can only do that with one part at a time.')) :- !.
+ref_one(special(K), _, error(T)) :- !,
+    format(atom(T), "I can only do that with a part, not the ~w.", [K]).
+ref_one(no_it, _, error('I don''t know what "it" refers to.')) :- !.
+ref_one(create(N), _, ask(create(N))) :- !.
+ref_one(none(T), _, error(M)) :- !, format(atom(M), "I don't see any ~w.", [T]).
+ref_one(not_rel(N, MT), _, error(M)) :- !, format(atom(M), "~w is not ~w.", [N, MT]).
+ref_one(which(T, Ns), _, ask(which(T, Ns))).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Interpret: one clause, one world, one discourse
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  interpret(+Clause, +W, +D0, -D, -Outcome) is det.
+%
+%   Clause is a list of CPSR frames.  Outcome is one of
+%     goals(Goals)             planner goals to run, in order
+%     answer(Text)             the answer to a question
+%     ask(which(Text, Names))  a definite phrase fits several parts
+%     ask(create(Name))        a name that is not in the world
+%     error(Text)              cannot be done, and why
+%     quit
+%   D is D0 with "it" moved to the clause's focus.
+interpret(Clause, W, D0, D, Outcome) :-
+    (   clause_form(Clause, Forms)
+    ->  interpret_forms(Forms, W, D0, D, Outcome)
+    ;   D = D0, Outcome = error('I don''t understand.')
+    ).
+
+interpret_forms([F], W, D0, D, Out) :- !,
+    form_outcome(F, W, D0, Out0, Focus),
+    focus_discourse(Out0, Focus, D0, D),
+    Out = Out0.
+interpret_forms(Fs, W, D0, D, Out) :-        % gapping: one goal list
+    interpret_gapped(Fs, W, D0, D, [], Out).
+
+interpret_gapped([], _, D, D, Gs, goals(Gs)).
+interpret_gapped([F|Fs], W, D0, D, Gs0, Out) :-
+    form_outcome(F, W, D0, O, Focus),
+    (   O = goals(Gs1)
+    ->  focus_discourse(O, Focus, D0, D1),
+        append(Gs0, Gs1, Gs2),
+        interpret_gapped(Fs, W, D1, D, Gs2, Out)
+    ;   D = D0, Out = O
+    ).
+
+focus_discourse(Out, Focus, d(It0, C), d(It, C)) :-
+    (   Out = ask(_) -> It = It0
+    ;   Out = error(_) -> It = It0
+    ;   Focus == keep -> It = It0
+    ;   It = Focus
+    ).
+
+form_outcome(question(Q, QNP, S, Ps, E), W, D, Out, Focus) :- !,
+    catch(answer_question(Q, QNP, S, Ps, E, W, D, Out, Focus), stop(Out0),
+          ( Out = Out0, Focus = keep )).
+form_outcome(command(T, V, Prts, Neg, Args), W, D, Out, Focus) :-
+    catch(command(T, V, Prts, Neg, Args, W, D, Out, Focus), stop(Out0),
+          ( Out = Out0, Focus = keep )).
+
+%   Problems stop interpretation: the outcome is the problem.
+stop(Out) :- throw(stop(Out)).
+refuse(T) :- stop(error(T)).
+refuse(F, As) :- format(atom(T), F, As), refuse(T).
+
+part(W, D, NP, N) :-
+    one_part(W, D, NP, N0, P),
+    (   P == none -> N = N0 ; stop(P) ).
+
+%   The objects of the verb, as noun phrases; the first, or none.
+objects(Args, NPs) :- ( memberchk(obj(NPs0), Args) -> NPs = NPs0 ; NPs = [] ).
+first_object(Args, NP) :- objects(Args, [NP|_]).
+
+pps(Args, PPs) :- include([A]>>(A = pp(_, _)), Args, PPs0), fold_top_of(PPs0, PPs).
+
+%   "to the top of X" is "on X".
+fold_top_of([pp(_, nps([T])), pp(of, O)|Ps], [pp(on, O)|Rs]) :-
+    np_kind(T, top), !, fold_top_of(Ps, Rs).
+fold_top_of([P|Ps], [P|Rs]) :- !, fold_top_of(Ps, Rs).
+fold_top_of([], []).
+
+arg_loc(Args, L) :- memberchk(loc(L), Args).
+arg_num(Args, N) :- memberchk(num(N), Args).
+
+pp_with(PPs, Preps, pp(P, O)) :- member(pp(P, O), PPs), memberchk(P, Preps), !.
+
+%!  command(+Task, +Verb, +Prts, +Neg, +Args, +W, +D, -Outcome, -Focus)
+command(quit, _, _, _, _, _, _, quit, keep) :- !.
+command(help, _, _, _, Args, _, _, goals([english_help(Topic)]), keep) :- !,
+    (   first_object(Args, NP), np_kind(NP, prolog) -> Topic = prolog
+    ;   Topic = english
+    ).
+command(initialize, _, _, _, _, _, _, goals([reset_world]), none) :- !.
+command(show, _, _, _, Args, W, D, Out, Focus) :- !,
+    (   \+ first_object(Args, _) -> Out = goals([show_world]), Focus = keep
+    ;   first_object(Args, NP),
+        ( np_kind(NP, world) ; np_kind(NP, moves) ; np_prop(NP, plural), np_is_part(NP) )
+    ->  Out = goals([show_world]), Focus = keep
+    ;   first_object(Args, NP), part(W, D, NP, N),
+        describe(W, N, T), Out = answer(T), Focus = N
+    ).
+command(T, _, _, Neg, _, _, _, goals([G]), keep) :-
+    memberchk(T-F, [save-saveMoves, trace-traceMoves]), !,
+    ( Neg == true -> V = no ; V = yes ), G =.. [F, V].
+command(T, _, _, Neg, _, _, _, goals(Gs), keep) :-
+    memberchk(T, [connect, disconnect]), !,
+    (   T == connect, Neg == false
+    ->  option(port, P),
+        ( P == none -> Gs = [connected(yes)] ; Gs = [robotPort(P), connected(yes)] )
+    ;   Gs = [connected(no)]
+    ).
+command(_, _, _, true, _, _, _, _, _) :- !,
+    refuse('I can only be told not to save or trace the moves.').
+command(T, _, Prts, _, Args, _, _, goals([depart]), keep) :-
+    (   T == depart
+    ;   T == move, memberchk(up, Prts), pps(Args, []),
+        ( \+ first_object(Args, _) ; first_object(Args, NP), memberchk_kind(NP, [arm, gripper]) )
+    ), !.
+command(set, _, _, _, Args, _, _, goals([speed(N)]), keep) :-
+    first_object(Args, NP), np_kind(NP, speed), !,
+    pps(Args, PPs),
+    (   pp_with(PPs, [to, at], pp(_, num(V))) -> true
+    ;   arg_num(Args, V) -> true
+    ;   V = -1
+    ),
+    (   integer_value(V, N), between(0, 15, N) -> true
+    ;   refuse('The speed must be a whole number from 0 to 15.')
+    ).
+command(rotate, _, _, _, Args, _, _, goals([rotateGripper(N)]), keep) :- !,
+    pps(Args, PPs),
+    (   arg_num(Args, N0) -> true
+    ;   pp_with(PPs, [by, to], pp(_, num(N0))) -> true
+    ;   refuse('Rotate the gripper by how many degrees?')
+    ),
+    tidy_number(N0, N).
+command(T, _, _, _, Args, _, _, goals([unGrip]), keep) :-
+    memberchk(T, [open, release]), !,
+    (   T == open, first_object(Args, NP), \+ np_kind(NP, gripper)
+    ->  refuse('I can only open the gripper.')
+    ;   true
+    ).
+command(T, _, _, _, Args, _, _, goals([grip]), keep) :-
+    (   T == close
+    ;   T == grip, ( \+ first_object(Args, _) ; first_object(Args, NP), np_kind(NP, gripper) )
+    ), !,
+    (   first_object(Args, NP1), \+ np_kind(NP1, gripper)
+    ->  refuse('I can only close the gripper.')
+    ;   true
+    ).
+command(grip, V, Prts, Neg, Args, W, D, Out, Focus) :- !,
+    command(fetch, V, Prts, Neg, Args, W, D, Out, Focus).
+command(T, _, _, _, Args, W, D, goals([G]), keep) :-
+    (   T == approach
+    ;   T == move, ( \+ first_object(Args, _) ; first_object(Args, NP), memberchk_kind(NP, [arm, gripper]) )
+    ), !,
+    pps(Args, PPs),
+    (   arg_loc(Args, L) -> true
+    ;   pp_with(PPs, [to, at, on, above], PP) -> pp_point(W, D, PP, L)
+    ;   T == approach, first_object(Args, NP2), np_is_part(NP2)
+    ->  part(W, D, NP2, N), world_object(W, N, L, _, _)
+    ;   refuse('Where to?')
+    ),
+    ( T == move -> G = moveArm(L) ; G = approach(L) ).
+command(remove, _, _, _, Args, W, D, goals(Gs), none) :- !,
+    objects(Args, NPs),
+    (   NPs == [] -> refuse('Remove what?') ; true ),
+    parts(W, D, NPs, Ns),
+    maplist([N, remove(N)]>>true, Ns, Gs).
+command(insert, _, _, _, Args, W, _, goals(Gs), Name) :- !,
+    (   first_object(Args, NP) -> true ; refuse('Insert what?') ),
+    (   np_prop(NP, called(Name0)) -> true
+    ;   np_prop(NP, name(Name0)) -> true
+    ;   free_name(W, Name0)
+    ),
+    Name = Name0,
+    (   world_object(W, Name, _, _, _) -> refuse('There is already an object called ~w.', [Name]) ; true ),
+    pps(Args, PPs),
+    (   arg_loc(Args, L) -> true
+    ;   pp_with(PPs, [at, to, on], pp(_, loc(L))) -> true
+    ;   refuse('Where shall I put ~w? Say, for example, "at 3 3 0".', [Name])
+    ),
+    insert_goals(NP, Name, L, Gs).
+command(stack, _, _, _, Args, W, D, goals([stack(A,B,C,L)]), A) :- !,
+    objects(Args, Os), pps(Args, PPs),
+    findall(NP, ( member(pp(on, nps(NPs)), PPs), member(NP, NPs) ), Ons),
+    append(Os, Ons, All),
+    (   All = [NA, NB, NC] -> true ; refuse('To stack I need three parts: stack A on B on C.') ),
+    part(W, D, NA, A), part(W, D, NB, B), part(W, D, NC, C),
+    (   pp_with(PPs, [at, to], PP) -> pp_point(W, D, PP, L)
+    ;   arg_loc(Args, L) -> true
+    ;   world_object(W, C, L, _, _)
+    ).
+command(T, _, _, _, Args, W, D, goals([G]), A) :-
+    memberchk(T, [assemble, mate, fasten]), !,
+    objects(Args, Os), pps(Args, PPs),
+    (   Os = [_, _] -> All = Os
+    ;   Os = [O1], pp_with(PPs, [with, to, on], pp(_, nps([O2|_]))) -> All = [O1, O2]
+    ;   All = Os
+    ),
+    (   All = [NA, NB] -> true ; refuse('I need two parts for that.') ),
+    part(W, D, NA, A), part(W, D, NB, B),
+    (   T == assemble
+    ->  (   pp_with(PPs, [at, in], PP) -> pp_point(W, D, PP, L)
+        ;   arg_loc(Args, L) -> true
+        ;   refuse('Where shall I assemble them? Say, for example, "at 8 0 0".')
+        ),
+        G = assemble(A, B, L)
+    ;   G =.. [T, A, B]
+    ).
+command(T, _, Prts, _, Args, W, D, Out, Focus) :-
+    memberchk(T, [put, move, fetch, set]), !,
+    put_command(T, Prts, Args, W, D, Out, Focus).
+command(_, V, _, _, _, _, _, _, _) :-
+    ( V == '' -> refuse('I don''t know how to do that.') ; refuse('I don''t know how to ~w.', [V]) ).
+
+memberchk_kind(NP, Ks) :- np_kind(NP, K), memberchk(K, Ks).
+
+parts(W, D, NPs, Ns) :-
+    foldl([NP, Ns0, Ns1]>>( denote(W, D, NP, Ref),
+                            ( Ref = set(S) -> true ; ref_one(Ref, N, P), ( P == none -> S = [N] ; stop(P) ) ),
+                            append(Ns0, S, Ns1) ),
+          NPs, [], Ns0),
+    list_to_set(Ns0, Ns).
+
+integer_value(V, N) :- number(V), V =:= truncate(V), N is truncate(V).
+tidy_number(V, N) :- ( integer_value(V, N0) -> N = N0 ; N = V ).
+
+free_name(W, Name) :-
+    between(1, inf, I), atom_concat(part, I, Name),
+    \+ world_object(W, Name, _, _, _), !.
+
+insert_goals(NP, Name, L, [insert(Name, L, Dim)|As]) :-
+    ( np_prop(NP, shape(Sh)) -> true ; Sh = cube ),
+    ( np_prop(NP, size(Sz)) -> true ; Sz = medium ),
+    insert_dims(Sh, Sz, Dim),
+    (   np_prop(NP, colour(C)) -> Cs = [set_attr(Name, colour, C)] ; Cs = [] ),
+    append(Cs, [set_attr(Name, shape, Sh), set_attr(Name, size, Sz)], As).
+
+%   A new part's dimensions from its shape and size: a cube of side 1, 1.5
+%   or 2; a brick [2s, s, s].
+insert_dims(Shape, Size, Dim) :-
+    ( Size == small -> S = 1 ; Size == large -> S = 2 ; S = 1.5 ),
+    (   Shape == block -> L is 2*S, Dim = [L, S, S] ; Dim = [S, S, S] ).
+
+%   The point a PP names: a coordinate, or a part's position.
+pp_point(_, _, pp(_, loc(L)), L) :- !.
+pp_point(W, D, pp(_, nps([NP|_])), L) :- !,
+    part(W, D, NP, N), world_object(W, N, L, _, _).
+pp_point(_, _, _, _) :- refuse('Where?').
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   put / move / fetch: which phrase is the destination
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%   In "put the block on part3 on part1" the first PP modifies the object
+%   and the last is the destination; in "put part1 on the block on part3"
+%   the last modifies the one before it.  Every split of the PPs into
+%   modifiers of the object, a destination, and modifiers of the
+%   destination is a reading; the first whose noun phrases all denote
+%   (trying the destination from the last PP backwards) is taken.  A name
+%   with a modifier is checked like any other phrase: "pick up part1 on
+%   part3" says that part1 is not on part3.
+put_command(T, Prts, Args, W, D, Out, Focus) :-
+    objects(Args, Os), pps(Args, PPs0),
+    exclude([pp(P, _)]>>memberchk(P, [from, of]), PPs0, PPs),
+    (   Os = [_, _|_]
+    ->  multiple_objects(T, Os, PPs)
+    ;   true
+    ),
+    findall(R, put_reading(T, Os, PPs, R), Rs),
+    (   Rs == [] -> R0 = reading(Os, none) ; true ),
+    (   Rs = [_|_], first_denoting(Rs, W, D, R1) -> R0 = R1
+    ;   Rs = [R1|_] -> R0 = R1
+    ;   true
+    ),
+    put_reading_outcome(T, Prts, Args, R0, W, D, Out, Focus).
+
+multiple_objects(fetch, _, _) :- !,
+    refuse('The gripper holds one part at a time: say which one to pick up first.').
+multiple_objects(_, [A, B|_], PPs) :-
+    np_text(A, TA), np_text(B, TB),
+    (   member(pp(P, nps([Dn|_])), PPs), memberchk(P, [on, to, onto, at, in]), np_is_part(Dn)
+    ->  np_text(Dn, TD),
+        refuse('Only one part fits on ~w. To stack them, say "put ~w on ~w and ~w on ~w".',
+               [TD, TA, TD, TB, TA])
+    ;   refuse('One place holds one part: say where ~w and ~w should each go.', [TA, TB])
+    ).
+
+%   reading(ObjectNPs, Dest): Dest is none or pp(Prep, Obj); modifiers
+%   already attached to the noun phrases.
+put_reading(T, Os, PPs, reading(Os1, Dest)) :-
+    length(PPs, N),
+    (   N =:= 0
+    ->  Os1 = Os, Dest = none
+    ;   N1 is N - 1, between(0, N1, K0), K is N1 - K0,     % K: destination index
+        nth0(K, PPs, DestPP, _),
+        destination_pp(T, DestPP),
+        length(Before, K), append(Before, [DestPP|After], PPs),
+        attach_chain(Os, Before, Os1),
+        attach_dest(DestPP, After, Dest)
+    ).
+put_reading(fetch, Os, PPs, reading(Os1, none)) :-   % fetch: every PP a modifier
+    PPs = [_|_],
+    \+ ( member(pp(P, O), PPs), P \== on, O \= none ),
+    attach_chain(Os, PPs, Os1).
+
+destination_pp(fetch, pp(P, O)) :- !, P \== on, P \== under, O \== none.
+destination_pp(_, pp(P, O)) :- P \== under, O \== none.
+
+%   Each PP modifies the noun phrase before it: the object, then the
+%   previous PP's object.
+attach_chain(Os, [], Os) :- !.
+attach_chain([O0|Os], [pp(P, Obj)|PPs], [O|Os]) :-
+    chain_obj(Obj, PPs, Obj1),
+    np_add_mod(O0, rel(P, Obj1), O).
+attach_chain([], _, []).
+
+chain_obj(nps([NP0|NPs]), PPs, nps([NP|NPs])) :- !, attach_chain([NP0], PPs, [NP]).
+chain_obj(Obj, _, Obj).
+
+attach_dest(pp(P, Obj), After, pp(P, Obj1)) :- chain_obj(Obj, After, Obj1).
+
+first_denoting([R|Rs], W, D, Best) :-
+    (   reading_denotes(R, W, D) -> Best = R ; first_denoting(Rs, W, D, Best) ).
+
+reading_denotes(reading(Os, Dest), W, D) :-
+    forall(member(NP, Os), ( np_is_part(NP) -> one_part(W, D, NP, _, none) ; true )),
+    (   Dest = pp(_, nps([NP|_])), np_is_part(NP) -> one_part(W, D, NP, _, none) ; true ).
+
+put_reading_outcome(T, Prts, Args, reading(Os, Dest), W, D, Out, A) :-
+    world_held(W, Held),
+    (   Os = [NP|_]
+    ->  part(W, D, NP, A)
+    ;   T == put, memberchk(down, Prts), Held == nothing
+    ->  refuse('I am not holding anything.')
+    ;   Held \== nothing, ( Dest \== none ; arg_loc(Args, _) )
+    ->  A = Held
+    ;   T == fetch -> refuse('What shall I pick up?')
+    ;   refuse('What shall I move?')
+    ),
+    (   Dest == none, \+ arg_loc(Args, _)
+    ->  (   memberchk(down, Prts)
+        ->  (   Held == A
+            ->  world_arm(W, [X,Y,_], _), Out = goals([placeAt([X,Y,0])])
+            ;   refuse('I am not holding ~w.', [A])
+            )
+        ;   T == fetch -> Out = goals([fetch(A)])
+        ;   refuse('Where shall I put ~w?', [A])
+        )
+    ;   Dest = pp(P, nps([DNP|DRest])), memberchk(P, [on, to, at, in, with])
+    ->  (   DRest = [_|_] -> refuse('~w can go on one part only.', [A]) ; true ),
+        (   np_kind(DNP, table) -> refuse('Where on the table? Say, for example, "at 2 5 0".') ; true ),
+        part(W, D, DNP, B),
+        (   A == B -> refuse('I cannot put ~w on itself.', [A]) ; true ),
+        Out = goals([putOn(A, B)])
+    ;   (   Dest = pp(_, _) -> pp_point(W, D, Dest, L) ; arg_loc(Args, L) ),
+        (   Held == A -> Out = goals([placeAt(L)]) ; Out = goals([fetchFromTo(A, L)]) )
+    ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Questions
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+answer_question(where, _, Subj, _, _, W, D, answer(T), Focus) :- !,
+    (   Subj = [NP|_] -> true ; refuse('Where is what?') ),
+    (   memberchk_kind(NP, [arm, gripper])
+    ->  arm_text(W, AT), np_kind(NP, K), format(atom(T), "The ~w is at ~w.", [K, AT]), Focus = keep
+    ;   part(W, D, NP, N), where_text(W, N, T), Focus = N
+    ).
+answer_question(_, QNP, Subj, _, _, W, D, answer(T), N) :-
+    QNP \== none, memberchk_kind(QNP, [colour, shape, size]), !,
+    (   Subj = [NP|_] -> part(W, D, NP, N) ; refuse('Of what?') ),
+    np_kind(QNP, K),
+    (   attr_value(W, N, K, V) -> format(atom(T), "~w is ~w.", [N, V])
+    ;   format(atom(T), "I don't know the ~w of ~w.", [K, N])
+    ).
+answer_question(Q, _, Subj, Preds, _, W, D, answer(T), Focus) :-
+    memberchk(ving(_, Obj), Preds), !,
+    ( Subj = [S|_], \+ memberchk_kind(S, [arm, gripper, part]) -> true ; true ),
+    world_held(W, H), Focus = keep,
+    (   Q == is
+    ->  (   ( Obj == none ; Obj = [O|_], np_prop(O, pron(any)) )
+        ->  (   H \== nothing -> format(atom(T), "Yes, the gripper is holding ~w.", [H])
+            ;   T = 'No, the gripper is holding nothing.'
+            )
+        ;   Obj = [O|_], part(W, D, O, N),
+            (   H == N -> T = 'Yes.' ; format(atom(T), "No, the gripper is holding ~w.", [H]) )
+        )
+    ;   format(atom(T), "The gripper is holding ~w.", [H])
+    ).
+answer_question(Q, QNP, Subj, Preds, _, W, D, answer(T), Focus) :-
+    (   memberchk(Q, [which, how])
+    ;   Q == what, Subj == none
+    ), !,
+    (   member(pp(_, nps([G|_])), Preds), memberchk_kind(G, [gripper, arm])
+    ->  world_held(W, H), format(atom(T), "The gripper is holding ~w.", [H]), Focus = keep
+    ;   Q == what, \+ member(pp(_, _), Preds)
+    ->  refuse('What about it?')
+    ;   ( QNP == none -> Subj0 = Subj ; Subj0 = [QNP] ),
+        ( Subj0 = [SNP|_] -> true ; SNP = none ),
+        world_objects(W, All),
+        include([N]>>( ( SNP == none -> true ; np_matches(W, SNP, N, 0) ),
+                       preds_hold(W, D, Preds, N) ), All, Ns),
+        names_text(Ns, ' and ', NT),
+        length(Ns, Count),
+        (   Q == how
+        ->  ( Count =:= 0 -> T = 'None.' ; format(atom(T), "~d: ~w.", [Count, NT]) ), Focus = keep
+        ;   Ns == [] -> T = 'Nothing.', Focus = keep
+        ;   Q == what, Ns = [One], member(pp(P, O), Preds)
+        ->  rel_word(P, RW), pp_target_text(O, TT),
+            format(atom(T), "~w is ~w ~w.", [One, RW, TT]), Focus = One
+        ;   format(atom(T), "~w.", [NT]),
+            ( Ns = [One] -> Focus = One ; Focus = keep )
+        )
+    ).
+answer_question(what, _, [NP|_], _, _, W, D, answer(T), Focus) :- !,
+    (   memberchk_kind(NP, [arm, gripper])
+    ->  np_kind(NP, K), arm_text(W, AT), world_held(W, H),
+        format(atom(T), "The ~w is at ~w, holding ~w.", [K, AT, H]), Focus = keep
+    ;   part(W, D, NP, N), describe(W, N, T), Focus = N
+    ).
+answer_question(is, _, Subj, Preds, true, W, D, answer(T), Focus) :- !,
+    (   Subj = [NP|_] -> true ; refuse('Is there what?') ),
+    world_objects(W, All),
+    include([N]>>( np_matches(W, NP, N, 0), preds_hold(W, D, Preds, N) ), All, Ns),
+    (   Ns == [] -> T = 'No.', Focus = keep
+    ;   names_text(Ns, ' and ', NT), format(atom(T), "Yes: ~w.", [NT]),
+        ( Ns = [One] -> Focus = One ; Focus = keep )
+    ).
+answer_question(is, _, Subj, Preds, _, W, D, answer(T), Focus) :- !,
+    (   Subj = [NP|_] -> true ; refuse('Is what?') ),
+    (   member(pred(As), Preds), memberchk(kind-there, As)
+    ->  denote(W, D, NP, Ref), ( Ref = one(_) ; Ref = set([_|_]) -> T = 'Yes.' ; T = 'No.' ), Focus = keep
+    ;   part(W, D, NP, N), Focus = N,
+        (   preds_hold(W, D, Preds, N) -> T = 'Yes.'
+        ;   member(pred(As), Preds), member(K-_, As), memberchk(K, [colour, size, shape])
+        ->  ( attr_value(W, N, K, V) -> true ; V = 'something else' ),
+            format(atom(T), "No, ~w is ~w.", [N, V])
+        ;   part_support(W, N, S), support_text(S, ST),
+            format(atom(T), "No, ~w is ~w.", [N, ST])
+        )
+    ).
+answer_question(_, _, _, _, _, _, _, _, _) :-
+    refuse('I don''t understand the question.').
+
+preds_hold(W, D, Preds, N) :- forall(member(P, Preds), pred_holds(W, D, P, N)).
+
+pred_holds(W, _, pred(As), N) :- !,
+    forall(( member(K-V, As), memberchk(K, [colour, size, shape]) ), attr_value(W, N, K, V)).
+pred_holds(W, _, pp(_, loc(L)), N) :- !, at_point(W, N, L).
+pred_holds(W, D, pp(P, nps([T|_])), N) :- !,
+    (   np_kind(T, table) -> P == on, on_table(W, N)
+    ;   memberchk_kind(T, [gripper, arm]) -> world_held(W, N)
+    ;   denote(W, D, T, Ref),
+        (   Ref = one(B) -> Bs = [B]
+        ;   Ref = set(Bs) -> true
+        ;   Ref = special(_) -> Bs = []
+        ;   ref_one(Ref, _, Problem), stop(Problem)
+        ),
+        member(B1, Bs), rel_holds(W, P, N, B1), !
+    ).
+pred_holds(_, _, ving(_, _), _) :- !.
+pred_holds(_, _, _, _).
+
+rel_word(under, under) :- !.
+rel_word(at, at) :- !.
+rel_word(_, on).
+
+pp_target_text(loc(L), T) :- !, list_text(L, T).
+pp_target_text(nps([NP|_]), T) :- !, np_text(NP, T).
+pp_target_text(_, '').
+
+names_text([], _, '').
+names_text([N], _, N) :- !.
+names_text(Ns, Last, T) :-
+    append(Init, [L], Ns),
+    atomic_list_concat(Init, ', ', I),
+    atomic_list_concat([I, Last, L], T).
+
+arm_text(W, T) :-
+    (   world_arm(W, L, _) -> list_text(L, T) ; T = 'an unknown position' ).
+
+where_text(W, N, T) :-
+    world_object(W, N, L, _, _), list_text(L, LT),
+    part_support(W, N, S), support_text(S, ST),
+    format(atom(T), "~w is at ~w, ~w.", [N, LT, ST]).
+
+%   "part1 is a small red cube at [5,5,0], on the table."
+describe(W, N, T) :-
+    world_object(W, N, L, _, _), list_text(L, LT),
+    part_words(W, N, Words),
+    article(Words, Art),
+    part_support(W, N, S), support_text(S, ST),
+    format(atom(T), "~w is ~w ~w at ~w, ~w.", [N, Art, Words, LT, ST]).
+
+part_words(W, N, Words) :-
+    findall(V, ( member(K, [size, colour]), attr_value(W, N, K, V) ), Vs),
+    ( attr_value(W, N, shape, Sh) -> true ; Sh = part ),
+    append(Vs, [Sh], Ws), atomic_list_concat(Ws, ' ', Words).
+
+article(Words, A) :-
+    sub_atom(Words, 0, 1, _, C), ( memberchk(C, [a,e,i,o,u]) -> A = an ; A = a ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Goals of Pragma's own (not planner tasks)
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+pragma_goal(english_help(_)).
+pragma_goal(show_world).
+pragma_goal(reset_world).
+
+run_pragma_goal(english_help(prolog)) :- !, planner:help.
+run_pragma_goal(english_help(_)) :- !, forall(english_help_line(L), format("~w~n", [L])).
+run_pragma_goal(show_world) :- !, current_world(W), show_world(W).
+run_pragma_goal(reset_world) :- !,
+    start_world(W), set_world(W), retractall(planner:motionCommand(_,_,_)),
+    format("The world is back as it was at the start.~n").
+
+english_help_line('Say what the arm should do, or ask about the parts.  For example:').
+english_help_line('  put the red cube on the blue block      pick up part2 and put it at 2 5 0').
+english_help_line('  stack part1 on part2 on part3 at 3 3 0  assemble part1 and part2 at 8 0 0').
+english_help_line('  move the arm to 5 5 5    rotate the gripper 90 degrees    open the gripper').
+english_help_line('  insert a small red cube called part4 at 3 3 0         remove part4').
+english_help_line('  where is part1?   what is on part3?   which cubes are on the table?').
+english_help_line('  how many parts are red?   is part2 on part1?   what is the gripper holding?').
+english_help_line('  show the world    reset the world    save the moves    trace the moves').
+english_help_line('  connect the robot    set the speed to 5    quit').
+english_help_line('Several commands may go in one line ("and", ", then", or separate sentences);').
+english_help_line('the whole line is checked first, and nothing moves unless all of it can be done.').
+english_help_line('Coordinates are inches: "at 3 3 0", "(3, 3, 0)" or "[3,3,0]".').
+english_help_line('"help prolog" shows the planner''s predicates (Table 3-1); "?- Goal" runs one.').
+
+show_world(W) :-
+    world_objects(W, Ns),
+    forall(member(N, Ns),
+           (   world_object(W, N, L, [_,R,_], [X,Y,Z]),
+               list_text(L, LT), part_words(W, N, Words),
+               maplist(num_text, [X,Y,Z], [XT,YT,ZT]),
+               part_support(W, N, S), support_text(S, ST),
+               num_text(R, RT),
+               (   R =:= 0 -> Rot = '' ; format(atom(Rot), ", turned ~w degrees", [RT]) ),
+               format("~w: a ~w, ~w x ~w x ~w in, at ~w, ~w~w.~n",
+                      [N, Words, XT, YT, ZT, LT, ST, Rot])
+           )),
+    (   Ns == [] -> format("There are no parts.~n") ; true ),
+    arm_text(W, AT), world_held(W, H),
+    format("The arm is at ~w; the gripper is holding ~w.~n", [AT, H]).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Goals as text (--goals) and in English (messages)
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  goal_line(+Goal, -Text) is det.  putOn(part1,part2), fetchFromTo(part1,[2,5,0]).
+goal_line(G, T) :-
+    (   G = english_help(english) -> T = help
+    ;   G = english_help(prolog) -> T = 'help(prolog)'
+    ;   atom(G) -> T = G
+    ;   G =.. [F|As], maplist(arg_text, As, Ts),
+        atomic_list_concat(Ts, ',', A), format(atom(T), "~w(~w)", [F, A])
+    ).
+
+arg_text(A, T) :- is_list(A), !, list_text(A, T).
+arg_text(A, T) :- number(A), !, num_text(A, T).
+arg_text(A, T) :- format(atom(T), "~w", [A]).
+
+goal_english(fetch(A), T) :- !, format(atom(T), "pick up ~w", [A]).
+goal_english(putOn(A, B), T) :- !, format(atom(T), "put ~w on ~w", [A, B]).
+goal_english(fetchFromTo(A, L), T) :- !, list_text(L, LT), format(atom(T), "move ~w to ~w", [A, LT]).
+goal_english(placeAt(L), T) :- !, list_text(L, LT), format(atom(T), "put it down at ~w", [LT]).
+goal_english(stack(A, B, C, L), T) :- !, list_text(L, LT),
+    format(atom(T), "stack ~w on ~w on ~w at ~w", [A, B, C, LT]).
+goal_english(assemble(A, B, L), T) :- !, list_text(L, LT),
+    format(atom(T), "assemble ~w and ~w at ~w", [A, B, LT]).
+goal_english(mate(A, B), T) :- !, format(atom(T), "mate ~w with ~w", [A, B]).
+goal_english(fasten(A, B), T) :- !, format(atom(T), "fasten ~w to ~w", [A, B]).
+goal_english(remove(A), T) :- !, format(atom(T), "remove ~w", [A]).
+goal_english(insert(A, L, _), T) :- !, list_text(L, LT), format(atom(T), "insert ~w at ~w", [A, LT]).
+goal_english(approach(L), T) :- !, list_text(L, LT), format(atom(T), "approach ~w", [LT]).
+goal_english(moveArm(L), T) :- !, list_text(L, LT), format(atom(T), "move the arm to ~w", [LT]).
+goal_english(rotateGripper(D), T) :- !, num_text(D, DT), format(atom(T), "rotate the gripper ~w degrees", [DT]).
+goal_english(grip, 'close the gripper') :- !.
+goal_english(unGrip, 'open the gripper') :- !.
+goal_english(depart, 'raise the arm') :- !.
+goal_english(G, T) :- goal_line(G, T).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   The driver: one input line
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  pragma_line(+Input, -Status) is det.
+%
+%   Status is ok, failed or quit.  Prints the answers, the planner's
+%   report (unless quiet) and every message.
+pragma_line(Input, Status) :-
+    catch(line_(Input, Status0), E,
+          ( message_to_text(E, T), format("Internal error: ~w~n", [T]), Status0 = failed )),
+    Status = Status0,
+    flush_output.
+
+line_(input(_, Tokens, unknown(I, Sugg)), failed) :- !,
+    nth0(I, Tokens, t(Tok, _, _)),
+    (   Sugg = [_|_]
+    ->  maplist([S, Q]>>format(atom(Q), "\"~w\"", [S]), Sugg, Qs),
+        names_text(Qs, ' or ', ST),
+        format("I don't know the word \"~w\". Did you mean ~w?~n", [Tok, ST])
+    ;   format("I don't know the word \"~w\".~n", [Tok])
+    ).
+line_(input(Text, Tokens, fail(I, _Trace)), failed) :- !,
+    length(Tokens, N),
+    (   I < N, nth0(I, Tokens, t(Tok, _, _)), \+ memberchk(Tok, ['.', '?'])
+    ->  (   I > 0, I1 is I - 1, nth0(I1, Tokens, t(Prev, _, _))
+        ->  format("I don't understand \"~w\": I did not expect \"~w\" after \"~w\".~n",
+                   [Text, Tok, Prev])
+        ;   format("I don't understand \"~w\": I did not expect \"~w\" at the start.~n",
+                   [Text, Tok])
+        )
+    ;   format("I don't understand \"~w\": it stops before it is complete.~n", [Text])
+    ).
+line_(input(_, _, parse(Frames)), Status) :-
+    clauses(Frames, Cs),
+    discourse(D0),
+    request(Cs, D0, Status).
+
+%   plan(Steps, D): every clause interpreted, in rehearsal; Steps are
+%   step(Goals) and say(Text) in order.
+request(Cs, D0, Status) :-
+    current_world(W0),
+    setting_auto_answer(Mode),
+    catch(rehearse_clauses(Cs, W0, D0, 1, Steps, D, Questions, Mode),
+          refused(Msg), true),
+    set_world(W0),
+    (   nonvar(Msg)
+    ->  ( Msg == '' -> true ; format("~w~n", [Msg]) ), Status = failed
+    ;   ask_consent(Questions, Mode, Answers)
+    ->  perform_steps(Steps, Answers, Status0),
+        ( Status0 == ok -> set_discourse(D) ; true ),
+        Status = Status0
+    ;   Status = failed
+    ).
+
+setting_auto_answer(M) :- ( planner:setting(auto_answer, M0) -> M = M0 ; M = ask ).
+
+%   The clauses one after another, each against the world the steps
+%   before it leave (rehearsed).  Questions collects the planner's own
+%   yes/no questions the rehearsal met (answered yes there).
+rehearse_clauses([], _, D, _, [], D, [], _).
+rehearse_clauses([C|Cs], W, D0, K, Steps, D, Qs, Mode) :-
+    interpret_asking(C, W, D0, D1, Out),
+    outcome_steps(Out, K, Mode, Steps0, Qs0, Quit),
+    append(Steps0, Steps1, Steps),
+    (   Quit == true
+    ->  Steps1 = [], D = D1, Qs = Qs0
+    ;   current_world(W1),
+        K1 is K + 1,
+        rehearse_clauses(Cs, W1, D1, K1, Steps1, D, Qs1, Mode),
+        append(Qs0, Qs1, Qs)
+    ).
+
+outcome_steps(quit, _, _, [quit], [], true).
+outcome_steps(error(T), K, _, _, _, _) :-
+    refusal(K, none, T, Msg), throw(refused(Msg)).
+outcome_steps(answer(T), _, _, [say(T)], [], false).
+outcome_steps(goals(Gs), K, Mode, [step(Gs)], Qs, false) :-
+    rehearse_goals(Gs, K, Mode, Qs).
+outcome_steps(seq(Outs), K, Mode, Steps, Qs, Quit) :-
+    foldl([O, S0-Q0-_, S-Q-U]>>( outcome_steps(O, K, Mode, S1, Q1, U),
+                               append(S0, S1, S), append(Q0, Q1, Q) ),
+          Outs, []-[]-false, Steps-Qs-Quit).
+
+%   A clause's outcome, after the user has answered its questions back.
+%   Creating a part the clause named is a step of its own, before the
+%   clause's: Out is then seq([goals(Inserts), Out1]).
+interpret_asking(C, W, D0, D, Out) :-
+    interpret(C, W, D0, D1, Out0),
+    (   Out0 = ask(Q)
+    ->  question_back(Q, W, Resolution),
+        resolved(Resolution, C, W, D0, D, Out)
+    ;   D = D1, Out = Out0
+    ).
+
+resolved(chose(N), C, W, d(It, Ch), D, Out) :-
+    interpret_asking(C, W, d(It, [N|Ch]), D, Out).
+resolved(create(Gs, _), C, W, D0, D, Out) :-
+    setup_call_cleanup(
+        set_world(W),
+        ( rehearse_goals(Gs, 1, yes, _),
+          current_world(W1),
+          interpret_asking(C, W1, D0, D, Out1) ),
+        set_world(W)),
+    Out = seq([goals(Gs), Out1]).
+resolved(stop(T), _, _, D, D, error(T)).
+
+%!  question_back(+Q, +W, -Resolution)
+%
+%   Asks the user and reads the answer: chose(Name), create(Goals, Name)
+%   or stop(Text).
+question_back(which(T, Ns), W, Res) :-
+    names_text(Ns, ' or ', NT),
+    length(Ns, Count), numlist(1, Count, Is),
+    format("Which ~w do you mean: ~w?~n", [T, NT]),
+    (   option(answers, true)
+    ->  findall(L, ( nth1(I, Ns, N), member(I, Is), format(atom(L), "~d. ~w", [I, N]) ), Ls),
+        atomic_list_concat(Ls, '   ', Menu),
+        format("  ~w   (a name, a number, a description, or \"never mind\")~n", [Menu]),
+        which_answer(Ns, W, 3, Res)
+    ;   Res = stop('')
+    ).
+question_back(create(N), _, Res) :-
+    format("There is no ~w in the world. Shall I create it?~n", [N]),
+    (   option(answers, true)
+    ->  format("  Say where (for example \"at 3 3 0\"), or \"no\".~n"),
+        create_answer(N, 3, Res)
+    ;   Res = stop('')
+    ).
+
+which_answer(Ns, W, Tries, Res) :-
+    read_answer_line("which? ", Line),
+    (   Line == end_of_file
+    ->  Res = stop('No answer was given, so I did nothing.')
+    ;   answer_words(Line, Ws),
+        (   never_mind(Ws) -> Res = stop('All right, I did nothing.')
+        ;   Ws = [X], atom_number(X, I), integer(I), nth1(I, Ns, N) -> Res = chose(N)
+        ;   member(N, Ns), memberchk(N, Ws) -> Res = chose(N)
+        ;   description_choice(Ws, Ns, W, N) -> Res = chose(N)
+        ;   Tries > 1
+        ->  names_text(Ns, ' or ', NT),
+            format("Please say ~w, a number from the list, or \"never mind\".~n", [NT]),
+            T1 is Tries - 1, which_answer(Ns, W, T1, Res)
+        ;   Res = stop('That is not one of them, so I did nothing.')
+        )
+    ).
+
+%   "the green one", "green", "the big one": the one choice with those
+%   attributes.
+description_choice(Ws, Ns, W, N) :-
+    findall(K-V, ( member(Wd, Ws), word_value(Wd, K, V) ), KVs),
+    KVs = [_|_],
+    include([N0]>>forall(member(K-V, KVs), attr_value(W, N0, K, V)), Ns, [N]).
+
+word_value(Wd, K, V) :-
+    member(K-Syn, [ colour-[red-red, green-green, blue-blue, yellow-yellow, white-white, black-black],
+                    size-[small-small, little-small, tiny-small, medium-medium, big-large, large-large],
+                    shape-[cube-cube, block-block, brick-block] ]),
+    memberchk(Wd-V, Syn).
+
+create_answer(N, Tries, Res) :-
+    read_answer_line("create? ", Line),
+    (   Line == end_of_file
+    ->  Res = stop('No answer was given, so I did nothing.')
+    ;   answer_words(Line, Ws0),
+        ( Ws0 = [at|Ws] -> true ; Ws = Ws0 ),
+        (   Ws = [n] ; Ws = [no] ; never_mind(Ws)
+        )
+    ->  Res = stop('All right, I did nothing.')
+    ;   answer_point(Line, L)
+    ->  insert_goals(np([], []), N, L, Gs), Res = create(Gs, N)
+    ;   answer_words(Line, Ws1), ( Ws1 = [y] ; Ws1 = [yes] ), Tries > 1
+    ->  format("Where shall I put ~w? Say, for example, \"at 3 3 0\".~n", [N]),
+        T1 is Tries - 1, create_answer(N, T1, Res)
+    ;   Tries > 1
+    ->  format("Please say where, for example \"at 3 3 0\", or \"no\".~n"),
+        T1 is Tries - 1, create_answer(N, T1, Res)
+    ;   Res = stop('I did not understand where, so I did nothing.')
+    ).
+
+answer_words(Line, Ws) :-
+    string_lower(Line, L),
+    split_string(L, " \t,.?!()[]", " \t,.?!()[]", Parts),
+    exclude(==(""), Parts, Parts1),
+    maplist([S, A]>>atom_string(A, S), Parts1, Ws).
+
+never_mind(Ws) :- ( Ws = [never, mind] ; Ws = [nevermind] ; Ws = [cancel] ; Ws = [none] ), !.
+
+%   "3 3 0", "at 3 3 0", "[3,3,0]", "(3, 3, 0)"
+answer_point(Line, [X,Y,Z]) :-
+    answer_words(Line, Ws0),
+    ( Ws0 = [at|Ws] -> true ; Ws = Ws0 ),
+    maplist([A, N]>>atom_number(A, N), Ws, [X,Y,Z]).
+
+%   Runs Goals in rehearsal; a failure refuses the whole request.
+rehearse_goals(Gs, K, Mode, Questions) :-
+    (   Mode == ask -> RMode = record ; RMode = Mode ),
+    motion_rehearse(ask_rehearsal(RMode, rehearse_each(Gs, K), Questions)).
+
+rehearse_each(Gs, K) :-
+    forall(nth1(I, Gs, G),
+           (   rehearse_goal(G)
+           ->  true
+           ;   ( planner:last_failure(R) -> true ; R = 'it could not be done' ),
+               length(Gs, N),
+               ( N > 1 -> Which = step(I, G) ; Which = whole(G) ),
+               refusal(K, Which, R, Msg),
+               throw(refused(Msg))
+           )).
+
+%   Only the world changes in rehearsal: settings, files and the robot
+%   link are left alone (their goals cannot fail on the world).
+rehearse_goal(G) :- pragma_goal(G), !, ( G == reset_world -> start_world(W), set_world(W) ; true ).
+rehearse_goal(G) :- no_rehearsal(G), !.
+rehearse_goal(G) :- with_output_to(string(_), planner:G).
+
+no_rehearsal(G) :- functor(G, F, _),
+    memberchk(F, [saveMoves, traceMoves, connected, robotPort, speed, help, world,
+                  autoAnswer, safePlacement]).
+
+%   "I cannot move part1 to [1,1,0]: ... Nothing was done."
+%   "Part 3 of your request (put it down at [5,5,0]) cannot be done: ..."
+refusal(K, Which, Reason, Msg) :-
+    reason_text(Reason, RT),
+    (   Which = step(I, G) -> goal_english(G, E), format(atom(Part), " (~w, step ~d)", [E, I])
+    ;   Which = whole(G) -> goal_english(G, E), format(atom(Part), " (~w)", [E])
+    ;   Part = ''
+    ),
+    (   Which == none, ( K =:= 1 ; Reason == '' )
+    ->  Msg = Reason
+    ;   K > 1
+    ->  format(atom(Msg), "Part ~d of your request~w cannot be done: ~w. Nothing was done.", [K, Part, RT])
+    ;   Which = whole(G1)
+    ->  goal_english(G1, E1), format(atom(Msg), "I cannot ~w: ~w. Nothing was done.", [E1, RT])
+    ;   format(atom(Msg), "I cannot do that~w: ~w. Nothing was done.", [Part, RT])
+    ).
+
+reason_text(R, T) :-
+    format(atom(T0), "~w", [R]),
+    (   sub_atom(T0, B, 1, 0, '.') -> sub_atom(T0, 0, B, _, T) ; T = T0 ).
+
+%   The planner's own questions met in rehearsal, asked before anything
+%   moves; the answers are replayed when the steps are performed.
+ask_consent([], _, []) :- !.
+ask_consent(Qs, ask, Answers) :- !,
+    maplist(consent, Qs, Answers),
+    (   memberchk(no, Answers)
+    ->  format("Then I cannot do it. Nothing was done.~n"), fail
+    ;   true
+    ).
+ask_consent(Qs, Mode, Answers) :- maplist(=(Mode), Qs, Answers).
+
+consent(Q, A) :-
+    normalize_space(atom(P), Q),
+    consent_(P, 3, A).
+
+consent_(P, Tries, A) :-
+    format(atom(Prompt), "~w ", [P]),
+    read_answer_line(Prompt, Line),
+    (   Line == end_of_file -> A = no
+    ;   answer_words(Line, Ws),
+        (   ( Ws = [y] ; Ws = [yes] ) -> A = yes
+        ;   ( Ws = [n] ; Ws = [no] ; never_mind(Ws) ) -> A = no
+        ;   Tries > 1 -> format("Please answer y or n.~n"), T1 is Tries - 1, consent_(P, T1, A)
+        ;   A = no
+        )
+    ).
+
+%   The steps for real.  A step that fails now (the arm, not the plan:
+%   a fault on the line) stops the request and says what was done.
+perform_steps(Steps, Answers, Status) :-
+    ask_with_answers(Answers, perform_steps_(Steps, 0, Status)).
+
+perform_steps_([], _, ok).
+perform_steps_([quit|_], _, quit) :- !, format("Goodbye.~n").
+perform_steps_([say(T)|Ss], Done, St) :- !,
+    ( option(goals, true) -> format("answer: ~w~n", [T]) ; format("~w~n", [T]) ),
+    perform_steps_(Ss, Done, St).
+perform_steps_([step(Gs)|Ss], Done, St) :-
+    (   perform_goals(Gs, Done, Done1)
+    ->  (   Ss == [], Done1 > 0, option(goals, false), option(quiet, false)
+        ->  format("OK.~n")
+        ;   true
+        ),
+        perform_steps_(Ss, Done1, St)
+    ;   St = failed
+    ).
+
+perform_goals([], D, D).
+perform_goals([G|Gs], D0, D) :-
+    ( option(goals, true) -> goal_line(G, GT), format("goal: ~w~n", [GT]) ; true ),
+    (   run_goal(G)
+    ->  ( counts_as_action(G) -> D1 is D0 + 1 ; D1 = D0 ),
+        perform_goals(Gs, D1, D)
+    ;   ( planner:last_failure(R) -> reason_text(R, RT) ; RT = 'it could not be done' ),
+        goal_english(G, E),
+        (   D0 > 0
+        ->  format("I could not ~w: ~w. The steps before it were done; the rest were not.~n", [E, RT])
+        ;   format("I could not ~w: ~w.~n", [E, RT])
+        ),
+        fail
+    ).
+
+counts_as_action(G) :- \+ pragma_goal(G), \+ G = world.
+
+run_goal(G) :- pragma_goal(G), !, run_pragma_goal(G).
+run_goal(G) :-
+    (   option(quiet, true), \+ memberchk(G, [world, help])
+    ->  with_output_to(string(_), planner:G)
+    ;   planner:G
+    ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   "?- Goal" lines: the thesis's users had the Prolog toplevel
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  pragma_goal_text(+Text, -Status) is det.
+%
+%   Text (a string) is read as a term and called in module planner; the
+%   answer is yes, no (with the planner's reason) or the error.  halt/0,1
+%   and exitsys/0 are refused: they would end rvg from inside a query.
+pragma_goal_text(Text, Status) :-
+    catch(term_string(Goal, Text), E, true),
+    (   nonvar(E)
+    ->  message_to_text(E, M), format("Prolog error: ~w~n", [M]), Status = failed
+    ;   leaves_prolog(Goal)
+    ->  format("Prolog error: halt and exitsys would end rvg; say quit~n"), Status = failed
+    ;   catch(( planner:Goal -> R = yes ; R = no ), E2, R = error(E2)),
+        (   R == yes -> format("yes~n"), Status = ok
+        ;   R == no
+        ->  (   planner:last_failure(Why) -> format("no: ~w~n", [Why]) ; format("no~n") ),
+            Status = failed
+        ;   R = error(Err), message_to_text(Err, M2),
+            format("Prolog error: ~w~n", [M2]), Status = failed
+        )
+    ),
+    flush_output.
+
+leaves_prolog(Goal) :-
+    sub_term(T, Goal), nonvar(T),
+    ( T == halt ; T = halt(_) ; T == exitsys ), !.
+
+message_to_text(E, T) :-
+    catch(( message_to_codes(E, Cs) -> string_codes(S, Cs) ; term_string(E, S) ), _, term_string(E, S)),
+    split_string(S, "\n", "", [T0|_]), T = T0.
+
+message_to_codes(E, Codes) :-
+    '$messages':translate_message(E, Lines, []),
+    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
