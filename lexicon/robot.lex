@@ -110,6 +110,7 @@ e position    cat #NOUN attr kind place
 e location    cat #NOUN attr kind place
 e top         cat #NOUN attr kind top
 e help        cat #NOUN attr kind help
+e prolog      cat #NOUN attr kind prolog
 % ---- adjectives: colour, size (semantic vectors exclude each other)
 e red         cat #ADJ sem -red..black +red attr colour red
 e green       cat #ADJ sem -red..black +green attr colour green

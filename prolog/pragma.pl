@@ -61,7 +61,6 @@
 :- use_module(library(error)).
 :- use_module(library(readutil)).
 :- use_module(world).
-:- use_module(render).
 :- use_module(motion).
 :- use_module(ask).
 :- use_module(planner).
@@ -144,6 +143,18 @@ pragma_reset_discourse :- retractall(discourse_(_)).
 %   d(It, Chosen): It is the object "it" refers to (or none); Chosen the
 %   answers already given to "which one?" questions in this request.
 empty_discourse(d(none, [])).
+
+%   Numbers as the user typed them: every digit kept (render.pl rounds to
+%   a millionth, as the appendices print); integral values without a
+%   fraction; only binary noise (1e-12) rounded away.
+num_text(N, T) :-
+    (   integer(N) -> format(atom(T), "~d", [N])
+    ;   abs(N - round(N)) < 1.0e-12 -> I is round(N), format(atom(T), "~d", [I])
+    ;   R is round(N * 1.0e12) / 1.0e12, format(atom(T), "~w", [R])
+    ).
+
+list_text(Ns, T) :-
+    maplist(num_text, Ns, Ts), atomic_list_concat(Ts, ',', I), atomic_list_concat(['[', I, ']'], T).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Clauses: the CPSR frames split where a new clause starts

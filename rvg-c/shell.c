@@ -115,9 +115,10 @@ static int read_answer(void *ctx, const char *prompt, char **line)
     char *l = NULL;
     size_t cap = 0;
     ssize_t n = getline(&l, &cap, stdin);
-    if (n < 0) { free(l); printf("%s(no answer)\n", prompt); return 0; }
+    if (n < 0) { free(l); printf("%s(no answer)\n", prompt); fflush(stdout); return 0; }
     while (n > 0 && (l[n - 1] == '\n' || l[n - 1] == '\r')) l[--n] = '\0';
     printf("%s%s\n", prompt, l);
+    fflush(stdout);
     *line = l;
     return 1;
   }

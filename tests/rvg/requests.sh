@@ -1,0 +1,129 @@
+#!/bin/sh
+# Requests done whole or refused whole, and questions back a person (or a
+# pipe) can answer: every example of the issue that moved Pragma into
+# Prolog, as a test.  usage: requests.sh RVG   (run from rvg-c/)
+RVG=${1:-./rvg}
+case "$RVG" in /*) ;; *) RVG="$(pwd)/$RVG" ;; esac
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+W=$ROOT/tests/worlds
+pass=0; fail=0
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/rvg-requests.XXXXXX")
+cd "$WORK" || exit 2          # MOVES.MIC and anything else lands here
+trap 'cd /; rm -rf "$WORK"' EXIT
+ok()  { pass=$((pass+1)); }
+bad() { fail=$((fail+1)); echo "requests FAILED: $*"; }
+# same NAME WANT GOT
+same() { if [ "$2" = "$3" ]; then ok; else bad "$1"; printf '  want: %s\n  got:  %s\n' "$2" "$3" | sed 's/$/|/'; fi; }
+# lines: the output joined with " | "
+lines() { tr '\n' '|' | sed 's/|$//; s/|/ | /g'; }
+
+# -- gapping: "put A on B and C on D" is two putOns, both done
+out=$("$RVG" --world "$W/six_parts.pl" --quiet --goals -c "put part1 on part2 and part5 on part6" \
+      -c "is part5 on part6?" 2>&1 | lines)
+same "gapping" "goal: putOn(part1,part2) | goal: putOn(part5,part6) | answer: Yes." "$out"
+
+# -- several sentences on one line, "it" across them, ", then"
+out=$("$RVG" --quiet --goals -c "Pick up part2. Put it on part1. Then put part3 at 2 5 0." \
+      -c "where is part2?" 2>&1 | lines)
+same "several sentences" "goal: fetch(part2) | goal: putOn(part2,part1) | goal: fetchFromTo(part3,[2,5,0]) | answer: part2 is at [5,5,1], on part1." "$out"
+
+# -- a modifier on the destination: "the block on part3" is part2
+out=$("$RVG" --quiet --goals -c "put part2 on part3" -c "put part1 on the block on part3" \
+      -c "what is on part3?" 2>&1 | lines)
+same "destination with a modifier" "goal: putOn(part2,part3) | goal: putOn(part1,part2) | answer: part2 is on part3." "$out"
+out=$("$RVG" --quiet --goals -c "put part2 on part3" -c "put the block on part3 on part1" 2>&1 | lines)
+same "object with a modifier" "goal: putOn(part2,part3) | goal: putOn(part2,part1)" "$out"
+
+# -- conjoined objects: refused whole, with the reason; nothing moves
+out=$("$RVG" --quiet --goals -c "put part1 and part2 on part3" -c "where is part1?" 2>&1 | lines)
+same "two parts on one" "Only one part fits on part3. To stack them, say \"put part1 on part3 and part2 on part1\". | answer: part1 is at [5,5,0], on the table." "$out"
+out=$("$RVG" --quiet -c "pick up part1 and part2" 2>&1 | lines); rc=$?
+same "pick up two" "The gripper holds one part at a time: say which one to pick up first." "$out"
+"$RVG" --quiet -c "pick up part1 and part2" >/dev/null 2>&1; same "pick up two: status" 1 "$?"
+out=$("$RVG" --quiet --goals -c "remove part1 and part2" -c "how many parts are there?" 2>&1 | lines)
+same "remove two" "goal: remove(part1) | goal: remove(part2) | answer: 1: part3." "$out"
+
+# -- no silent cap: ten clauses run ten goals
+s="rotate the gripper 5 degrees"
+for i in 2 3 4 5 6 7 8 9 10; do s="$s and rotate the gripper $i degrees"; done
+n=$("$RVG" --quiet --goals -c "$s" 2>&1 | grep -c '^goal: rotateGripper')
+same "ten clauses, ten goals" 10 "$n"
+
+# -- the whole request is checked before the first motion
+out=$("$RVG" --quiet --goals -c "put part1 at 2 5 0 and put part2 at 30 0 0" -c "where is part1?" 2>&1 | lines)
+same "refused before it starts" "Part 2 of your request (move part2 to [30,0,0]) cannot be done: [30,0,0] is out of range: beyond reach. Nothing was done. | answer: part1 is at [5,5,0], on the table." "$out"
+"$RVG" --quiet -c "put part1 at 2 5 0 and put part2 at 30 0 0" >/dev/null 2>&1
+same "refused: status" 1 "$?"
+
+# -- presuppositions are checked against the scene
+out=$("$RVG" --quiet --goals -c "pick up part1 on part3" -c "what is the gripper holding?" 2>&1 | lines)
+same "name with a modifier" "part1 is not on part3. | answer: The gripper is holding nothing." "$out"
+
+# -- one world model: "on" with rotation, as the planner sees it
+out=$("$RVG" --world "$W/rotated.pl" --quiet -c "is part1 on part3?" -c "where is part1?" \
+      -c "what is under part1?" 2>&1 | lines)
+same "rotation" "Yes. | part1 is at [8,1.5,1], on part3. | part3 is under part1." "$out"
+out=$(cd "$ROOT" && swipl -q -g "create_prolog_flag(rvg_embedded,true,[]),use_module(prolog/planner),initialize('tests/worlds/rotated.pl')" \
+      -g "current_world(W),world:world_rests_on(W,part1,part3),write(planner_agrees)" -t halt 2>/dev/null | tail -1)
+same "rotation: the planner agrees" "planner_agrees" "$out"
+
+# -- no silent limits: 65 parts, full precision, any path
+{ i=0
+  for x in 4 5 6 7 8 9 10; do for y in -5 -4 -3 -2 -1 0 1 2 3 4; do
+    i=$((i+1)); [ $i -le 65 ] || continue
+    echo "loc(p$i, [$x,$y,0], [-90,0,0.5]). feat(p$i, [0.5,0.5,0.5])."
+  done; done
+  echo "arm([5,0,5], [-90,0,3]). holding(nothing)."; } > "$WORK/big.pl"
+out=$("$RVG" --world "$WORK/big.pl" --quiet -c "how many parts are there?" 2>&1 | cut -d: -f1)
+same "65 parts" "65" "$out"
+out=$("$RVG" --world "$WORK/big.pl" --quiet -c "where is p65?" 2>&1)
+same "65 parts: the last one" "p65 is at [10,-1,0], on the table." "$out"
+out=$("$RVG" --quiet --goals -c "move part1 to 3.1234567 4.000000001 0" -c "where is part1?" 2>&1 | lines)
+same "precision" "goal: fetchFromTo(part1,[3.1234567,4.000000001,0]) | answer: part1 is at [3.1234567,4.000000001,0], on the table." "$out"
+mkdir -p "$WORK/it's here"; cp "$W/six_parts.pl" "$WORK/it's here/w'1.pl"
+out=$("$RVG" --world "$WORK/it's here/w'1.pl" --quiet -c "how many cubes are there?" 2>&1 | cut -d: -f1)
+same "a world path with apostrophes" "5" "$out"
+
+# -- a quoted name is a name, never code
+out=$("$RVG" --quiet -c "insert a cube called \"a);shell('touch pwned');x=(y\" at 3 3 0" \
+      -c "how many parts are there?" 2>&1 | lines)
+same "quoted name" "4: part1, part2, part3 and a);shell('touchpwned');x=(y." "$out"
+[ ! -e pwned ] && [ ! -e touchpwned ] && ok || bad "quoted name ran code"
+
+# -- questions back, answered by the next line of a pipe
+q() { printf '%s\n' "$@" | "$RVG" --quiet --goals 2>&1 | lines; }
+same "which: a number" "Which cube do you mean: part1 or part2? |   1. part1   2. part2   (a name, a number, a description, or \"never mind\") | which? 2 | goal: fetch(part2)" \
+  "$(q "pick up the cube" 2)"
+same "which: a description" "fetch(part2)" "$(q "pick up the cube" "the green one" | sed 's/.*goal: //')"
+same "which: a name" "fetch(part1)" "$(q "pick up the cube" "part1" | sed 's/.*goal: //')"
+same "which: never mind" "which? never mind | All right, I did nothing. | answer: The gripper is holding nothing." \
+  "$(q "pick up the cube" "never mind" "what is the gripper holding?" | sed 's/.*\(which? \)/\1/')"
+same "which: then it" "goal: fetch(part2) | goal: remove(part2)" \
+  "$(q "pick up the cube" 2 "remove it" | sed 's/.*which? 2 | //')"
+same "create: 3 3 0" "goal: insert(part9,[3,3,0],[1.5,1.5,1.5]) | goal: set_attr(part9,shape,cube) | goal: set_attr(part9,size,medium) | goal: fetch(part9) | answer: part9 is at [3,3,0], in the gripper." \
+  "$(q "pick up part9" "3 3 0" "where is part9?" | sed 's/.*create? 3 3 0 | //')"
+same "create: at 3 3 0" "goal: insert(part9,[3,3,0],[1.5,1.5,1.5])" \
+  "$(q "pick up part9" "at 3 3 0" | sed 's/.*create? at 3 3 0 | //; s/ | goal: set_attr.*//')"
+same "create: no" "create? no | All right, I did nothing." "$(q "pick up part9" "no" | sed 's/.*\(create? \)/\1/')"
+same "create: end of input" "create? (no answer) | No answer was given, so I did nothing." "$(q "pick up part9" | sed 's/.*\(create? \)/\1/')"
+# the planner's own question, asked before anything moves
+out=$(printf '%s\n' "pick up part3" "n" "where is part2?" | "$RVG" --world "$W/appendix_f.pl" --quiet 2>&1 | lines)
+same "planner question: no" "Want to clear the top of part3 (y or n)? n | Then I cannot do it. Nothing was done. | part2 is at [3,3,2], on part3." "$out"
+out=$(printf '%s\n' "pick up part3" "y" "what is the gripper holding?" | "$RVG" --world "$W/appendix_f.pl" --quiet 2>&1 | lines)
+same "planner question: yes" "Want to clear the top of part3 (y or n)? y | The gripper is holding part3." "$out"
+
+# -- words it does not know, sentences it cannot parse: plain English
+same "did you mean" "I don't know the word \"pik\". Did you mean \"pick\"?" "$("$RVG" --quiet -c "pik up part1" 2>&1)"
+same "unexpected word" "I don't understand \"put the red green block on part3\": I did not expect \"green\" after \"red\"." \
+  "$("$RVG" --quiet -c "put the red green block on part3" 2>&1)"
+
+# -- help in English, Table 3-1 behind "help prolog"; show the world; reset
+same "help" "Say what the arm should do, or ask about the parts.  For example:" "$("$RVG" -c help 2>&1 | head -1)"
+same "help prolog" "*= Robot Planning Commands from Highest To Lowest Abstraction Level =*" "$("$RVG" -c "help prolog" 2>&1 | head -1)"
+same "show the world" "part3: a large blue block, 4 x 2 x 1 in, at [8,0,0], on the table." "$("$RVG" --quiet -c "show the world" 2>&1 | sed -n 3p)"
+out=$("$RVG" --world "$W/appendix_f.pl" --quiet -c "remove part2" -c "reset the world" -c "where is part2?" 2>&1 | lines)
+same "reset to the --world file" "The world is back as it was at the start. | part2 is at [3,3,2], on part3." "$out"
+
+echo "rvg requests: $pass passed, $fail failed"
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
