@@ -31,13 +31,15 @@
             motion_set_actuator/1,        % :Goal or none
             motion_actuate/4,             % +From, +To, +Speed, -Outcome
             motion_rehearse/1,            % :Goal
+            motion_set_stop_check/1,      % :Goal
             motion_rehearsing/0,
             exception_text/2              % +Exception, -Text
           ]).
 
-:- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:), motion_rehearse(0).
+:- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:), motion_rehearse(0),
+                  motion_set_stop_check(0).
 
-:- dynamic listener/2, actuator/1, rehearsing/0.
+:- dynamic listener/2, actuator/1, rehearsing/0, stop_check/1.
 
 %!  motion_add_listener(+Id, :Goal) is det.
 %
@@ -72,10 +74,21 @@ motion_set_actuator(G) :-
     retractall(actuator(_)),
     assertz(actuator(G)).
 
+%!  motion_set_stop_check(:Goal) is det.
+%
+%   call(Goal) succeeds when the user asked the arm to stop (Ctrl-C in
+%   rvg); it is tried before every motion, which then does not start.
+motion_set_stop_check(G) :-
+    retractall(stop_check(_)), assertz(stop_check(G)).
+
 %!  motion_actuate(+From, +To, +Speed, -Outcome) is det.
 %
-%   Outcome is ok, rejected(Reason), stopped(ActualPoint) or lost(Reason).
+%   Outcome is ok, rejected(Reason), stopped(ActualPoint), lost(Reason),
+%   or interrupted when the stop check fired before the motion started
+%   (the arm is still at From).
 motion_actuate(_, _, _, ok) :- rehearsing, !.
+motion_actuate(_, _, _, interrupted) :-
+    stop_check(G), catch(G, _, fail), !.
 motion_actuate(From, To, Speed, Outcome) :-
     (   actuator(G)
     ->  catch(call(G, From, To, Speed, Outcome0), E,

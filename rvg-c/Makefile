@@ -24,7 +24,13 @@ HDRS    := $(wildcard *.h)
 
 .PHONY: all test bench fuzz clean install unit conformance corpus e2e
 
-all: rvg
+all: rvg ../prolog/pragma.qlf
+
+# The planner and Pragma compiled to one quick-load file: rvg starts from
+# it when it is newer than every prolog/*.pl (else from the sources).
+PLSRC := $(wildcard ../prolog/*.pl)
+../prolog/pragma.qlf: $(PLSRC)
+	swipl -q -g "create_prolog_flag(rvg_embedded, true, []), qcompile('../prolog/pragma', [include(user)])" -t halt
 
 rvg: $(APP) $(HDRS)
 	$(CC) $(CFLAGS) $(WARN) $(SWIPL_CFLAGS) -o $@ $(APP) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
@@ -64,6 +70,12 @@ bench: bench_rvg
 	  /^robot/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") ns[$$2] = $$(i-1) } \
 	  END { printf "ratio  DCG ns/word / RVG ns/word: backtrack %.1fx, queue %.1fx\n", d/ns["backtrack"], d/ns["queue"] }' bench.out
 	@rm -f bench.out bench-tokens.txt
+	@$(MAKE) -s --no-print-directory -C ../calc tmsim && $(MAKE) -s --no-print-directory all bench_seam && ./bench_seam ..
+
+# Sentence to first @STEP byte on the serial line, and start-up, of rvg
+# against the planner's own toplevel (tmsim behind a pty of its own).
+bench_seam: bench_seam.c
+	$(CC) -O2 -g $(WARN) -o $@ bench_seam.c -lm
 
 fuzz_load: fuzz_load.c $(CORE) $(HDRS)
 	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_load.c $(CORE) -lm
@@ -82,11 +94,12 @@ fuzz: fuzz_load fuzz_sent
 	./fuzz_load -max_total_time=$(FUZZ_TIME) -max_len=16384 -timeout=10 fuzz-corpus
 	./fuzz_sent -max_total_time=$(FUZZ_TIME) -max_len=2048 -timeout=10 fuzz-sent-corpus
 
-install: rvg
+install: rvg ../prolog/pragma.qlf
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/rvg/lexicon $(DESTDIR)$(PREFIX)/share/rvg/prolog
 	install -m 755 rvg $(DESTDIR)$(PREFIX)/bin/rvg
 	install -m 644 ../lexicon/robot.syn ../lexicon/robot.lex $(DESTDIR)$(PREFIX)/share/rvg/lexicon/
 	install -m 644 ../prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
+	if [ -f ../prolog/pragma.qlf ]; then install -m 644 ../prolog/pragma.qlf $(DESTDIR)$(PREFIX)/share/rvg/prolog/; fi
 
 clean:
 	rm -f rvg rvg-asan test_unit bench_rvg fuzz_load fuzz_sent *.o

@@ -499,6 +499,7 @@ int rvg_lex_suggest(const rvg_lexicon *x, const char *word, char out[][64], int 
 {
   int n = 0;
   if (max > 16) max = 16;
+  if (!isalpha((unsigned char)word[0])) return 0;        /* "(" is not a typo of "a" */
   int limit = strlen(word) <= 3 ? 1 : 2;
   for (int d = 1; d <= limit && n < max; d++)
     for (int i = 0; i < x->n && n < max; i++) {

@@ -19,9 +19,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
+#include <sys/stat.h>
 #include <SWI-Stream.h>
 #include <SWI-Prolog.h>
 #include "plan.h"
+#include "shell.h"
 
 static int started;                  /* PL_initialise succeeded */
 static rvg_plan_reader reader;       /* the shell's line reader */
@@ -70,6 +73,12 @@ static foreign_t pl_read_line(term_t prompt, term_t line)
   return ok;
 }
 
+/* rvg_c:interrupted: Ctrl-C was pressed (and is now cleared). */
+static foreign_t pl_interrupted(void)
+{
+  return rvg_shell_interrupted() ? TRUE : FALSE;
+}
+
 /* planner:last_failure(R) as text, or "". */
 static void last_failure(char *why, int whysize)
 {
@@ -101,6 +110,29 @@ static int load(const char *dir, const char *file, char *err, int errsize)
   return rc == 1 ? 0 : -1;
 }
 
+/* Is dir/pragma.qlf (make's compiled planner and Pragma) newer than every
+** Prolog source in dir?  Then it is what the sources would give, and it
+** loads in a third of the time. */
+static int qlf_fresh(const char *dir)
+{
+  char path[4096];
+  struct stat q, st;
+  snprintf(path, sizeof path, "%s/pragma.qlf", dir);
+  if (stat(path, &q) < 0) return 0;
+  DIR *d = opendir(dir);
+  if (!d) return 0;
+  int fresh = 1;
+  struct dirent *e;
+  while (fresh && (e = readdir(d)) != NULL) {
+    size_t n = strlen(e->d_name);
+    if (n < 4 || strcmp(e->d_name + n - 3, ".pl")) continue;
+    snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+    if (stat(path, &st) == 0 && st.st_mtime >= q.st_mtime) fresh = 0;
+  }
+  closedir(d);
+  return fresh;
+}
+
 int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
                   void *ctx, char *err, int errsize)
 {
@@ -118,6 +150,7 @@ int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
   av[n++] = "--no-packs";
   av[n] = NULL;
   PL_register_foreign_in_module("rvg_c", "read_line", 2, (pl_function_t)pl_read_line, 0);
+  PL_register_foreign_in_module("rvg_c", "interrupted", 0, (pl_function_t)pl_interrupted, 0);
   if (!PL_initialise(n, av)) { snprintf(err, (size_t)errsize, "cannot start SWI-Prolog"); return -1; }
   started = 1;
   fid_t fid = PL_open_foreign_frame();
@@ -126,8 +159,21 @@ int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
            && call_pred("user", "create_prolog_flag", 3, a, err, errsize) == 1;
   PL_discard_foreign_frame(fid);
   if (!ok) return -1;
-  if (load(prolog_dir, "planner.pl", err, errsize) < 0) return -1;
-  if (load(prolog_dir, "pragma.pl", err, errsize) < 0) return -1;
+  if (!qlf_fresh(prolog_dir) || load(prolog_dir, "pragma.qlf", err, errsize) < 0) {
+    err[0] = '\0';
+    if (load(prolog_dir, "planner.pl", err, errsize) < 0) return -1;
+    if (load(prolog_dir, "pragma.pl", err, errsize) < 0) return -1;
+  }
+  /* Ctrl-C reaches the planner between motions */
+  fid = PL_open_foreign_frame();
+  {
+    term_t r = PL_new_term_ref(), m = PL_new_term_ref(), p = PL_new_term_ref();
+    ok = put_atom(m, "rvg_c") && put_atom(p, "interrupted") &&
+         PL_cons_functor(r, PL_new_functor(PL_new_atom(":"), 2), m, p) &&
+         call_pred("motion", "motion_set_stop_check", 1, r, err, errsize) == 1;
+  }
+  PL_discard_foreign_frame(fid);
+  if (!ok) { if (!err[0]) snprintf(err, (size_t)errsize, "cannot install Ctrl-C"); return -1; }
   /* both kinds of question read the shell's input: rvg_c:read_line */
   const char *who[2][2] = { { "pragma", "pragma_set_line_reader" }, { "ask", "ask_set_reader" } };
   for (int i = 0; i < 2; i++) {

@@ -84,7 +84,26 @@ int rvg_shell_syntax(const rvg_options *o)
 /* ------------------------------------------------ the English front end */
 
 #include <editline/readline.h>
+#include <signal.h>
 #include "plan.h"
+
+/* Ctrl-C.  At the prompt it clears the line; during a request the planner
+** reads it before its next motion (rvg_c:interrupted/0, plan.c), stops
+** there with the world model where the arm is, and the prompt returns. */
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int sig)
+{
+  (void)sig;
+  interrupted = 1;
+}
+
+int rvg_shell_interrupted(void)
+{
+  int was = interrupted;
+  interrupted = 0;
+  return was;
+}
 
 typedef struct session {
   const rvg_options *o;              /* options */
@@ -106,7 +125,7 @@ static int read_answer(void *ctx, const char *prompt, char **line)
   fflush(stdout);
   if (S->mode == IN_TTY) {
     char *l = readline(prompt);
-    if (!l) { printf("\n"); return 0; }
+    if (!l) { interrupted = 0; printf("\n"); return 0; }   /* Ctrl-D, or Ctrl-C: no answer */
     if (*l) add_history(l);
     *line = l;
     return 1;
@@ -227,11 +246,23 @@ int rvg_shell_run(const rvg_options *o)
     using_history();
     read_history(hist);
     printf("RVG System: type English commands or questions (\"help\", \"show the world\", \"quit\").\n");
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_sigint;          /* no SA_RESTART: readline returns */
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
     char *line;
-    while (!S.quit && (line = readline("rvg> ")) != NULL) {
+    for (;;) {
+      interrupted = 0;
+      line = readline("rvg> ");
+      if (!line && interrupted) { printf("\n"); continue; }   /* Ctrl-C: a fresh line */
+      if (!line) break;                                       /* Ctrl-D */
       if (*line) add_history(line);
+      interrupted = 0;
       run_sentence(&S, line);
       free(line);
+      if (S.quit) break;
+      if (interrupted) printf("\n");
     }
     if (!S.quit) printf("\n");
     write_history(hist);

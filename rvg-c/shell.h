@@ -30,6 +30,8 @@ int rvg_shell_syntax(const rvg_options *o);
 int rvg_shell_run(const rvg_options *o);
 /* rvg edit. */
 int rvg_shell_edit(const rvg_options *o);
+/* Whether Ctrl-C was pressed since the last call (and clear it). */
+int rvg_shell_interrupted(void);
 /* Find a data file (lexicon/robot.syn ...) relative to the binary. */
 const char *rvg_shell_datafile(const char *argv0, const char *rel, char *buf, int size);
 

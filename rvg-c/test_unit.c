@@ -307,6 +307,7 @@ static void suggestions(void **st)
   assert_true(n >= 1);
   assert_string_equal(out[0], "green");
   assert_int_equal(rvg_lex_suggest(RX, "xyzzyq", out, 3), 0);
+  assert_int_equal(rvg_lex_suggest(RX, "(", out, 3), 0);
   char longw[300];
   memset(longw, 'a', sizeof longw - 1);
   longw[sizeof longw - 1] = '\0';

@@ -124,6 +124,20 @@ same "show the world" "part3: a large blue block, 4 x 2 x 1 in, at [8,0,0], on t
 out=$("$RVG" --world "$W/appendix_f.pl" --quiet -c "remove part2" -c "reset the world" -c "where is part2?" 2>&1 | lines)
 same "reset to the --world file" "The world is back as it was at the start. | part2 is at [3,3,2], on part3." "$out"
 
+# -- garbled English never breaks Pragma: 300 lines of corpus words in a
+#    random order (seeded), on a pipe; every line gets an answer or a
+#    refusal, never an internal error, and the shell reaches the end
+grep -v '^#' "$ROOT/tests/rvg/corpus.tsv" | cut -f1 | grep -v '^$' > "$WORK/sent"
+awk 'BEGIN { srand(42) } { for (i = 1; i <= NF; i++) w[++n] = $i }
+     END { for (k = 0; k < 300; k++) { m = 2 + int(rand() * 8); l = "";
+             for (j = 0; j < m; j++) l = l (j ? " " : "") w[1 + int(rand() * n)];
+             print l } }' "$WORK/sent" > "$WORK/garbled"
+echo "where is part1?" >> "$WORK/garbled"
+"$RVG" --quiet --no < "$WORK/garbled" > "$WORK/garbled.out" 2>&1; rc=$?
+[ "$rc" -le 1 ] && ok || bad "garbled: exit status $rc"
+same "garbled: no internal error" 0 "$(grep -c 'Internal error' "$WORK/garbled.out")"
+same "garbled: the shell goes on to the end" "yes" "$(tail -1 "$WORK/garbled.out" | grep -q '^part1 is at' && echo yes)"
+
 echo "rvg requests: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
