@@ -17,6 +17,10 @@
     the collide stack after the gripper's object is stored on the clear
     stack; otherwise an object is placed passively on top of what it finds.
     The tops of objects to be fetched are cleared after asking the user.
+    No task leaves the cell in a state a world file could not describe
+    (world_problem/2): spots the planner chooses are checked, objects
+    come down from above onto what they find, and nothing is lifted from
+    under another object (docs/planner.md, "Never an unsafe world").
 
     Every motion goes through motion.pl (one interface, with the actuator
     and the listeners); the rule base makes no I/O decision itself.  The
@@ -355,6 +359,8 @@ outcome(stopped(Actual), _, From, p(X,Y,Z,_,_,_)) :-
     motion_notify(moved(From, Actual, H)),
     Actual = p(AX,AY,AZ,_,_,_),
     fail_task("the arm stopped at ~w before reaching ~w (STOP key)", [[AX,AY,AZ], [X,Y,Z]]).
+outcome(interrupted, _, p(FX,FY,FZ,_,_,_), p(X,Y,Z,_,_,_)) :-
+    fail_task("stopped by Ctrl-C at ~w, before the move to ~w", [[FX,FY,FZ], [X,Y,Z]]).
 outcome(lost(Why), _, _, _) :-
     cw(W0), world_set_arm_unknown(W0, W), set_world(W),
     fail_task("lost contact with the arm (~w); its position is unknown until connected(yes)", [Why]).
@@ -427,7 +433,7 @@ drop_point(fetch, L, L).
 drop_point(auto, L, L1) :-
     held(H), cw(W),
     world_landing(W, L, H, L0),
-    (   setting_value(safe_placement, yes), \+ placement_safe(H, L0)
+    (   H \== nothing, \+ spot_safe(H, L0)
     ->  free_spot(H, L, L1),
         say("  ~w is not free: placing ~w at ~w instead.", [L0, H, L1])
     ;   L1 = L0
@@ -437,24 +443,39 @@ drop_point(place, L, L1) :-
     (   H \== nothing, motionCommand(assemble, H, _)
     ->  enforce_clear(L, H), L1 = L
     ;   H \== nothing, setting_value(safe_placement, yes)
-    ->  cw(W), world_landing(W, L, H, L1),
-        enforce_clear(L1, H)
+    ->  cw(W0), world_landing(W0, L, H, L0),
+        enforce_clear(L0, H),
+        cw(W), world_landing(W, L, H, L1)
     ;   cw(W), world_landing(W, L, H, L1)
     ).
 
 %!  offenders(+Loc, +Held, -Names) is det.
 %
-%   What must leave Loc before Held may occupy it: the object holding the
-%   point (the thesis's test), or with safePlacement(yes) every object
-%   sharing volume with Held's box there or making it rest on two.
+%   What must leave Loc before Held may occupy it exactly: the object
+%   holding the point (the thesis's test, and the first named), then every
+%   other object sharing volume with Held's box there or standing over it
+%   in its column (Held comes down from above).  With safePlacement(yes)
+%   also those that would make Held rest on two objects, touch one from
+%   below, or rest on one with its centre off it.
 offenders(L, H, Os) :-
     cw(W),
+    world_object(W, H, _, Ori, Feat),
+    box_at(Feat, Ori, L, Box),
+    findall(O, world_point_occupant(W, L, H, O), Os0),
+    world_column_offenders(W, Box, H, Os1),
     (   setting_value(safe_placement, yes)
-    ->  world_object(W, H, _, Ori, Feat),
-        box_at(Feat, Ori, L, Box),
-        world_box_offenders(W, Box, H, Os)
-    ;   findall(O, world_point_occupant(W, L, H, O), Os0),
-        list_to_set(Os0, Os)
+    ->  world_box_offenders(W, Box, H, Os2),
+        off_centre_supports(W, H, L, Os3)
+    ;   Os2 = [], Os3 = []
+    ),
+    append([Os0, Os1, Os2, Os3], Os4),
+    list_to_set(Os4, Os).
+
+%   The objects H would rest on at L, when its centre would be over none.
+off_centre_supports(W0, H, L, Os) :-
+    world_update_object(W0, H, set_loc(L), W),
+    (   world_centre_supported(W, H) -> Os = []
+    ;   findall(S, world_rests_on(W, H, S), Os)
     ).
 
 enforce_clear(L, H) :-
@@ -464,7 +485,7 @@ enforce_clear(L, H) :-
         say("Clearing ~w.", [L]),
         correction("CORRECTION PREDICATE: Clear Space", []),
         cw(W), world_object(W, H, _, Ori, Feat), box_at(Feat, Ori, L, Box),
-        with_reserved(Box, clear_space(L, H, 20)),
+        with_reserved(Box, with_reserved(above(H), clear_space(L, H, 20))),
         restore_gripper(H, L)
     ;   true
     ).
@@ -479,6 +500,7 @@ clear_space(L, H, N) :-
         fetch_(O),
         collide_stack(C),
         auto_spot(C, O, Spot),
+        note_spot(C, O, Spot),
         placeAt_(Spot, auto),
         N1 is N - 1,
         clear_space(L, H, N1)
@@ -489,7 +511,8 @@ restore_gripper(H, L) :-
     correction("CORRECTION PREDICATE: Restore Gripper Object", []),
     (   held(H)
     ->  true
-    ;   loc(H, SL, _),
+    ;   clear_top_of(H, nothing),
+        loc(H, SL, _),
         approach_(SL, fetch),
         grip_
     ),
@@ -501,25 +524,52 @@ restore_gripper(H, L) :-
 
 %!  auto_spot(+Nominal, +Moved, -Spot) is det.
 %
-%   Where Moved goes when the planner puts it on the clear stack, the
-%   collide stack or NearBy.  By default the nominal spot (objects then
-%   stack passively there).  With safePlacement(yes), the nominal spot if
-%   Moved would rest safely on what is there, else the nearest free spot.
+%   Where Moved goes when the planner puts it on the collide stack or
+%   NearBy: the nominal spot, where Moved lands passively on what it finds
+%   (the collide stack grows upward, as in Appendix F), when that landing
+%   is safe (spot_safe/2); else the nearest free spot on the table.
 auto_spot(Nominal, Moved, Spot) :-
-    (   setting_value(safe_placement, yes)
-    ->  cw(W), world_landing(W, Nominal, Moved, L0),
-        (   placement_safe(Moved, L0) -> Spot = Nominal
-        ;   free_spot(Moved, Nominal, Spot)
-        )
-    ;   Spot = Nominal
+    cw(W), world_landing(W, Nominal, Moved, L0),
+    (   spot_safe(Moved, L0) -> Spot = Nominal
+    ;   free_spot(Moved, Nominal, Spot)
     ).
 
-placement_safe(O, L) :-
+%!  store_spot(+Held, -Spot) is det.
+%
+%   Where the gripper's object is stored while the gripper is needed: on
+%   the table at the clear stack [2,-5,0] if its footprint there touches no
+%   part (so it is put on, under or into none, and on no part about to be
+%   fetched), stays out of the space tasks keep free and is in reach; else
+%   the nearest such spot.  Either way with both safePlacement settings.
+store_spot(H, Spot) :-
+    clear_stack(C),
+    free_spot(H, C, Spot).
+
+%!  note_spot(+Nominal, +Moved, +Spot) is det.  Says so when Spot is not Nominal.
+note_spot(Nominal, Moved, Spot) :-
+    (   same_point(Nominal, Spot) -> true
+    ;   say("  ~w is not free: placing ~w at ~w instead.", [Nominal, Moved, Spot])
+    ).
+
+%!  spot_safe(+Object, +Landing) is semidet.
+%
+%   The planner may put Object down at Landing (where it comes to rest):
+%   it shares no volume with any part and nothing stands over it, it stays
+%   out of the space tasks in progress keep free (which includes the piles
+%   on objects about to be fetched), and the arm can reach it.  With
+%   safePlacement(yes) it must also rest on the table or on exactly one
+%   part, touch none from below, and have its centre over its support.
+spot_safe(O, L) :-
     cw(W), world_object(W, O, _, Ori, Feat),
     box_at(Feat, Ori, L, Box),
-    world_box_free(W, Box, O),
+    world_column_offenders(W, Box, O, []),
     \+ ( reserved_box(R), boxes_overlap(Box, R) ),
-    \+ simple_problem_at(L).
+    \+ simple_problem_at(L),
+    (   setting_value(safe_placement, yes)
+    ->  world_box_free(W, Box, O),
+        off_centre_supports(W, O, L, [])
+    ;   true
+    ).
 
 simple_problem_at([X,Y,Z]) :-
     arm_point(p(_,_,_,P,R,G)),
@@ -569,7 +619,7 @@ fetch_(O) :-
 %   one object at a time; the offending object goes to the collide stack,
 %   or NearBy when Object itself stands in the collide stack.
 clear_top_of(O, Keep) :-
-    clear_top_of(O, Keep, 8).
+    with_reserved(above(O), clear_top_of(O, Keep, 8)).
 
 clear_top_of(O, Keep, N) :-
     cw(W), world_on_top_of(W, O, Tops0),
@@ -582,6 +632,8 @@ clear_top_of(O, Keep, N) :-
         ->  fail_task("cannot clear the top of ~w: ~w keeps coming back", [O, T])
         ;   ask_yes_no(Mode, Q)
         ->  correction("CORRECTION PREDICATE: Clear Top Of ~w", [O]),
+            cw(W1), top_spot_nominal(W1, O, T, S0), top_spot(O, T, S),
+            note_spot(S0, T, S),
             fetchFromTo_(T, top_spot(O, T), auto),
             N1 is N - 1,
             clear_top_of(O, Keep, N1)
@@ -593,26 +645,21 @@ clear_top_of(O, Keep, N) :-
 %   The collide stack, unless putting T there "would not help" (§3.2.4):
 %   when the collide stack stands on the object being cleared (Appendix
 %   F), or on space a task keeps free.  Then T goes NearBy the object at
-%   the bottom of the collide stack.
+%   the bottom of the collide stack.  A spot where T would not be safe
+%   (auto_spot/3: on the cleared object's pile again, in reserved space)
+%   is replaced by a free one.
 top_spot(O, T, Spot) :-
-    cw(W), collide_stack(C),
+    cw(W),
+    top_spot_nominal(W, O, T, S0),
+    auto_spot(S0, T, Spot).
+
+top_spot_nominal(W, O, T, S0) :-
+    collide_stack(C),
     (   ( in_footprint_of(W, C, O) ; reserved_box(R), point_in_box_xy(C, R) ),
         collide_base(W, C, T, Base)
     ->  nearby_spot(W, Base, T, S0)
     ;   S0 = C
-    ),
-    world_landing(W, S0, T, L0),
-    (   on_pile_of(W, L0, O)
-    ->  free_spot(T, S0, Spot)         % it would land on O again
-    ;   auto_spot(S0, T, Spot)
     ).
-
-%   Landing point L is on top of O, or of something standing on O.
-on_pile_of(W, [X,Y,Z], O) :-
-    world_object_box(W, O, Box),
-    point_in_box_xy([X,Y], Box),
-    Box = box(_,_,_,_,_,Top),
-    Top =< Z + 1.0e-6.
 
 in_footprint_of(W, P, O) :-
     world_object_box(W, O, Box), point_in_box_xy(P, Box).
@@ -627,7 +674,10 @@ collide_base(W, C, T, Base) :-
 clear_gripper(For) :-
     correction("CORRECTION PREDICATE: Clear Gripper Of Object ~w", [For]),
     held(H), clear_stack(C),
-    auto_spot(C, H, Spot),
+    store_spot(H, Spot),
+    (   same_point(Spot, C) -> true
+    ;   say("  ~w is not free: storing ~w at ~w instead.", [C, H, Spot])
+    ),
     say("---->Storing object in gripper at ~w<----", [Spot]),
     approach_(Spot, auto),
     unGrip_,
@@ -657,33 +707,40 @@ dest_point(top_spot(O, T), L) :- top_spot(O, T, L).
 
 %!  reserved_box(-Box) is nondet.
 %
-%   The space tasks in progress keep free, as it is now: a column follows
-%   the object it stands on.
+%   The space tasks in progress keep free, as it is now: a destination's
+%   column follows the object it stands on, and above(O) is the column
+%   over O while its top is cleared for a fetch (nothing may land there).
 reserved_box(Box) :-
     reserved(R),
-    (   R = column(Dest, A) -> dest_column(Dest, A, Box) ; Box = R ).
+    (   R = column(Dest, A)
+    ->  dest_column(Dest, A, Box)
+    ;   R = above(O)
+    ->  cw(W), world_object_box(W, O, box(X0,X1,Y0,Y1,_,Top)),
+        Box = box(X0,X1,Y0,Y1,Top,1000)
+    ;   Box = R
+    ).
 
 
 %!  dest_column(+Dest, +Object, -Box) is det.
 %
 %   The space a task's destination needs kept free while the planner
-%   clears things out of the way: the column above the destination point
-%   (or above the object to put Object on), as wide as either.
+%   clears things out of the way: the column Object will fill, above the
+%   destination point or above the top of the object to put it on.
 dest_column(Dest, A, box(X0,X1,Y0,Y1,Z,1000)) :-
     cw(W),
     world_object(W, A, _, Ori, Feat),
     (   Dest = on(B)
-    ->  world_object_box(W, B, box(BX0,BX1,BY0,BY1,_,Z)),
-        world_object(W, B, [X,Y,_], _, _),
-        box_at(Feat, Ori, [X,Y,Z], box(AX0,AX1,AY0,AY1,_,_)),
-        X0 is min(AX0,BX0), X1 is max(AX1,BX1), Y0 is min(AY0,BY0), Y1 is max(AY1,BY1)
-    ;   Dest = dest([X,Y,Z]),
-        box_at(Feat, Ori, [X,Y,Z], box(X0,X1,Y0,Y1,_,_))
-    ).
+    ->  world_object_box(W, B, box(_,_,_,_,_,Z)),
+        world_object(W, B, [X,Y,_], _, _)
+    ;   Dest = dest([X,Y,Z])
+    ),
+    box_at(Feat, Ori, [X,Y,Z], box(X0,X1,Y0,Y1,_,_)).
 
 :- meta_predicate with_reserved(+, 0).
+%   Box is kept free while G runs (once: the reservation must not outlive
+%   it through a choice point).
 with_reserved(Box, G) :-
-    setup_call_cleanup(asserta(reserved(Box), Ref), G, erase(Ref)).
+    setup_call_cleanup(asserta(reserved(Box), Ref), once(G), erase(Ref)).
 
 placeAt_(L, Purpose) :-
     comment("PREDICATE: Place At Location", []),
@@ -747,12 +804,23 @@ fasten_(A, B) :-
     (   world_rests_on(W0, A, B) -> true
     ;   fail_task("~w is not on top of ~w, so it cannot be fastened to it", [A, B])
     ),
+    world_melt(W0, A, B, W),
+    (   world_problem(W, Why)
+    ->  problem_text(Why, T),
+        fail_task("fastening ~w to ~w would leave ~w", [A, B, T])
+    ;   true
+    ),
     say("SUB TASK: MELT. Melting ~w to ~w.", [A, B]),
     comment("SUB TASK: Melt ~w TO ~w (make one)", [A, B]),
-    world_melt(W0, A, B, W), set_world(W),
+    set_world(W),
     say("~w has been removed from the world.", [A]),
     say("Now ~w is part of ~w.", [A, B]),
     (   world_held(W, A) -> unGrip_, depart_(_) ; true ).
+
+%   What world_problem/2 found, as the end of a sentence.
+problem_text(overlap(A, B), T) :- format(atom(T), "~w overlapping ~w", [A, B]).
+problem_text(floats(O), T) :- format(atom(T), "~w in the air", [O]).
+problem_text(held_away(O), T) :- format(atom(T), "~w away from the gripper", [O]).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Gripper primitives
@@ -767,11 +835,12 @@ unGrip_ :-
 
 %!  release(+Held) is det.
 %
-%   The released object comes to rest on what is below it (or the table).
+%   The released object comes to rest on the highest top below it that
+%   its footprint meets (or the table).
 release(H) :-
     cw(W0), world_set_held(W0, nothing, W1),
-    (   H \== nothing, world_object(W1, H, [X,Y,Z], _, _)
-    ->  world_support_level(W1, [X,Y,Z], H, Z1),
+    (   H \== nothing, world_object(W1, H, [X,Y,_], _, _)
+    ->  world_rest_level(W1, H, Z1),
         world_update_object(W1, H, set_loc([X,Y,Z1]), W)
     ;   W = W1
     ),
@@ -784,8 +853,15 @@ grip_ :-
     cw(W),
     (   world_held(W, H), H \== nothing -> O = H
     ;   world_object(W, O, L, _, _), same_point(L, [X,Y,Z]) -> true
-    ;   world_point_occupant(W, [X,Y,Z], nothing, O) -> true
+    ;   world_point_occupant(W, [X,Y,Z], nothing, O1)
+    ->  %   Objects are gripped at their bottom centre, and move with it.
+        loc(O1, L1, _),
+        fail_task("the gripper is inside ~w, away from the point it is gripped at (~w)", [O1, L1])
     ;   O = nothing
+    ),
+    (   O \== nothing, \+ world_held(W, O), world_on_top_of(W, O, [T|_])
+    ->  fail_task("~w has ~w on top of it; lifting it would leave ~w in the air", [O, T, T])
+    ;   true
     ),
     say("Gripping Object: ~w", [O]),
     (   O == nothing -> Wd = 0 ; world_object(W, O, _, [_,_,Wd], _) ),
@@ -798,7 +874,19 @@ rotate_(D) :-
     comment("PREDICATE: Rotate Gripper", []),
     arm_point(p(X,Y,Z,P,R0,G)),
     R is R0 + D,
+    cw(W), world_held(W, H),
+    (   H \== nothing,
+        world_update_object(W, H, roll_by(D), W1),
+        world_object_box(W1, H, Box),
+        box_overlapping(W1, Box, H, O)
+    ->  fail_task("turning ~w by ~w degrees would push it into ~w", [H, D, O])
+    ;   true
+    ),
     perform(rotate(D), p(X,Y,Z,P,R,G)).
+
+%   O is an object other than Ex sharing volume with Box.
+box_overlapping(W, Box, Ex, O) :-
+    world_object_box(W, O, B), O \== Ex, boxes_overlap(Box, B), !.
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    The user's predicates (Table 3-1)
@@ -887,10 +975,13 @@ depart(D) :- user_task(depart, depart_(D)).
 moveArm(L0) :-
     user_task(moveArm(L0),
               ( location_arg(L0, L), held(H),
-                (   H \== nothing, setting_value(safe_placement, yes),
+                (   H \== nothing,
                     cw(W), world_object(W, H, _, Ori, Feat),
                     box_at(Feat, Ori, L, Box),
-                    world_box_offenders(W, Box, H, [O|_])
+                    (   setting_value(safe_placement, yes)
+                    ->  world_box_offenders(W, Box, H, [O|_])
+                    ;   box_overlapping(W, Box, H, O)
+                    )
                 ->  fail_task("moving ~w to ~w would push it into ~w", [H, L, O])
                 ;   true
                 ),

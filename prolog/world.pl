@@ -42,6 +42,10 @@
             world_on_top_of/3,            % +W, +Name, -TopNames
             world_landing/4,              % +W, +Point, +Exclude, -Landing
             world_support_level/4,        % +W, +Point, +Exclude, -Z
+            world_rest_level/3,           % +W, +Name, -Z
+            world_column_offenders/4,     % +W, +Box, +Exclude, -Names
+            world_centre_supported/2,     % +W, +Name
+            world_problem/2,              % +W, -Why
             world_box_offenders/4,        % +W, +Box, +Exclude, -Names
             world_box_free/3,             % +W, +Box, +Exclude
             world_max_top/3,              % +W, +Exclude, -Top
@@ -197,13 +201,20 @@ world_on_top_of(W, N, Tops) :-
 
 %!  world_landing(+W, +Point, +Exclude, -Landing) is det.
 %
-%   Passive placement (§3.2.4): an object dropped at Point climbs over
-%   whatever holds that point, so it is placed on top of the object found
-%   there; a point in mid air falls to the highest top below it, or to the
-%   table.
+%   Passive placement (§3.2.4).  An object Exclude of W, lowered at Point
+%   from above (the arm always comes down from the safe height), comes to
+%   rest on the highest top its footprint meets there, or on the table: it
+%   is placed on top of what it finds, and never into it.  For anything
+%   else (an empty gripper: a point) the thesis's test: Point climbs over
+%   whatever holds it; a point in mid air falls to the highest top below
+%   it, or to the table.
 world_landing(W, [X,Y,Z0], Ex, [X,Y,Z]) :-
-    climb(W, [X,Y,Z0], Ex, Z1),
-    world_support_level(W, [X,Y,Z1], Ex, Z).
+    (   world_object(W, Ex, _, Ori, Feat)
+    ->  box_at(Feat, Ori, [X,Y,0], Box),
+        footprint_tops(W, Box, Ex, 1.0e9, Z)
+    ;   climb(W, [X,Y,Z0], Ex, Z1),
+        world_support_level(W, [X,Y,Z1], Ex, Z)
+    ).
 
 climb(W, [X,Y,Z0], Ex, Z) :-
     (   world_point_occupant(W, [X,Y,Z0], Ex, N)
@@ -211,6 +222,26 @@ climb(W, [X,Y,Z0], Ex, Z) :-
         climb(W, [X,Y,Top], Ex, Z)
     ;   Z = Z0
     ).
+
+%   The highest top, at or below Below, of the objects other than Ex whose
+%   footprints share area with Box's; 0 (the table) if none.
+footprint_tops(W, Box, Ex, Below, Z) :-
+    eps(E),
+    findall(Top,
+            ( world_object_box(W, N, B), N \== Ex,
+              footprints_overlap(Box, B),
+              B = box(_,_,_,_,_,Top), Top =< Below + E ),
+            Tops),
+    max_list([0|Tops], Z).
+
+%!  world_rest_level(+W, +Name, -Z) is det.
+%
+%   Where object Name, let go where it is, comes to rest: the highest top
+%   at or below its bottom that its footprint meets, or the table.
+world_rest_level(W, N, Z) :-
+    world_object_box(W, N, Box),
+    Box = box(_,_,_,_,Z0,_),
+    footprint_tops(W, Box, N, Z0, Z).
 
 %!  world_support_level(+W, +Point, +Exclude, -Z) is det.
 %
@@ -249,6 +280,51 @@ world_box_offenders(W, Box, Ex, Names) :-
 %!  world_box_free(+W, +Box, +Exclude) is semidet.
 world_box_free(W, Box, Ex) :-
     world_box_offenders(W, Box, Ex, []).
+
+%!  world_column_offenders(+W, +Box, +Exclude, -Names) is det.
+%
+%   The objects in the way of Box coming down from above: those whose
+%   footprint shares area with Box's and whose top is above Box's bottom
+%   (they share its volume, or stand over it in its column).
+world_column_offenders(W, Box, Ex, Names) :-
+    eps(E),
+    Box = box(_,_,_,_,Z,_),
+    findall(N, ( world_object_box(W, N, B), N \== Ex,
+                 footprints_overlap(Box, B),
+                 B = box(_,_,_,_,_,Top), Top > Z + E ), Names).
+
+%!  world_centre_supported(+W, +Name) is semidet.
+%
+%   Name stands on the table, or its centre is over the footprint of an
+%   object it rests on (it would not tip over an edge).
+world_centre_supported(W, N) :-
+    world_object(W, N, [X,Y,Z], _, _),
+    (   same_number(Z, 0)
+    ->  true
+    ;   world_rests_on(W, N, S),
+        world_object_box(W, S, B),
+        point_in_footprint([X,Y], B)
+    ->  true
+    ).
+
+%!  world_problem(+W, -Why) is semidet.
+%
+%   W is not a physical cell, because of Why: two objects share volume
+%   (overlap(A,B)), an object not in the gripper is above the table with
+%   nothing under it (floats(O)), or the held object is away from the arm
+%   (held_away(O)).  The rules of world files (worldfile.pl).
+world_problem(W, Why) :-
+    world_held(W, H),
+    (   world_object_box(W, A, BA), world_object_box(W, B, BB), A @< B,
+        boxes_overlap(BA, BB)
+    ->  Why = overlap(A, B)
+    ;   world_object(W, O, [_,_,Z], _, _), O \== H,
+        \+ same_number(Z, 0), \+ world_rests_on(W, O, _)
+    ->  Why = floats(O)
+    ;   H \== nothing, world_object(W, H, L, _, _),
+        \+ ( world_arm(W, AL, _), same_point(L, AL) )
+    ->  Why = held_away(H)
+    ).
 
 %!  world_max_top(+W, +Exclude, -Top) is det.
 world_max_top(W, Ex, Top) :-

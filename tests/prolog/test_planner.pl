@@ -157,11 +157,14 @@ test(safe_placement_finds_a_free_nearby_spot, [setup(reset_planner), nondet]) :-
     world_rests_on(W, part1, part2), world_rests_on(W, part2, part3),
     loc(part3, [3,3,0], _).
 
-test(default_placement_reproduces_the_overlap, [setup(reset_planner)]) :-
+test(default_placement_keeps_the_thesis_nearby_spot, [setup(reset_planner)]) :-
+    %   The spot overlaps part3 by 0.25 in; part1 comes to rest on part3's
+    %   edge there (test_safety.pl checks every motion of this task).
     repo_path('tests/worlds/appendix_f.pl', F), capture(initialize(F), _),
     autoAnswer(yes),
     capture(stack(part1, part2, part3, [3,3,0]), Out),
-    assertion(memberchk("SUB TASK: FETCH FROM TO. Fetching part1 and placing at [3.75,4.25,0].", Out)).
+    assertion(memberchk("SUB TASK: FETCH FROM TO. Fetching part1 and placing at [3.75,4.25,0].", Out)),
+    assertion(\+ ( member(S, Out), sub_string(S, _, _, _, "is not free") )).
 
 test(depart_returns_the_distance, [setup(reset_planner)]) :-
     capture(depart(D), _), assertion(D =:= 5),

@@ -68,4 +68,55 @@ test(the_thesis_nearby_spot_overlaps_part3) :-
     box_at([4,2,1], [-90,0,2], [3,3,0], B),
     boxes_overlap(A, B).
 
+%   Appendix F's cell when part1 goes NearBy: part3 at [3,3,0], part2
+%   (with part1 on it) at the collide stack.
+nearby_world(W) :-
+    W = w([ obj(part1, [2,5,1.5], [-90,0,1],   [1,1,1],       []),
+            obj(part2, [2,5,0],   [-90,0,1.5], [1.5,1.5,1.5], []),
+            obj(part3, [3,3,0],   [-90,0,2],   [4,2,1],       []) ],
+          arm([2,5,1.5], [-90,0,1]), part1).
+
+test(an_object_lowered_from_above_rests_on_what_its_footprint_meets, [nondet]) :-
+    %   The point [3.75,4.25] is off part3, but part1's footprint is not.
+    nearby_world(W),
+    world_landing(W, [3.75,4.25,0], part1, L), L = [X,Y,Z],
+    assertion(( X =:= 3.75, Y =:= 4.25, Z =:= 1 )),
+    world_object(W, part1, _, Ori, F), box_at(F, Ori, L, Box),
+    assertion(\+ ( world_object_box(W, O, B), O \== part1, boxes_overlap(Box, B) )).
+test(an_empty_gripper_lands_by_the_point) :-
+    nearby_world(W),
+    world_landing(W, [3.75,4.25,0], nothing, L), L = [_,_,Z], Z =:= 0.
+test(a_released_object_falls_to_the_highest_top_its_footprint_meets) :-
+    W = w([ obj(low,  [0,0,0],   [-90,0,1], [1,1,0.5], []),
+            obj(high, [1.2,0,0], [-90,0,1], [1,1,1],   []),
+            obj(m,    [0.3,0,3], [-90,0,1], [1,1,1],   []) ],
+          arm([0.3,0,3], [-90,0,1]), m),
+    world_rest_level(W, m, Z), Z =:= 1.
+test(column_offenders_are_inside_or_over_the_box) :-
+    W = w([ obj(in,   [0,0,0],   [-90,0,1], [1,1,1], []),
+            obj(over, [3,0,2],   [-90,0,1], [1,1,1], []),
+            obj(leg,  [3.6,0,0], [-90,0,1], [0.5,1,2], []),
+            obj(side, [0,3,0],   [-90,0,1], [1,1,1], []) ],
+          arm([5,0,5], [-90,0,3]), nothing),
+    box_at([4,1,1], [-90,0,1], [1.5,0,0], Box),
+    world_column_offenders(W, Box, x, Os),
+    assertion(Os == [in, over, leg]).
+test(centre_support) :-
+    nearby_world(W0),
+    world_update_object(W0, part1, [obj(N,_,O,F,A), obj(N,[3.75,4.25,1],O,F,A)]>>true, W1),
+    world_set_held(W1, nothing, W),
+    assertion(world_rests_on(W, part1, part3)),
+    assertion(\+ world_centre_supported(W, part1)),
+    assertion(\+ world_problem(W, _)),
+    f_world(FW), assertion(world_centre_supported(FW, part2)).
+test(world_problems_are_the_world_file_rules) :-
+    world_initial(W0),
+    assertion(\+ world_problem(W0, _)),
+    world_update_object(W0, part1, [obj(N,_,O,F,A), obj(N,[8,0,0.5],O,F,A)]>>true, W1),
+    assertion(world_problem(W1, overlap(part1, part3))),
+    world_update_object(W0, part1, [obj(N,_,O,F,A), obj(N,[5,5,2],O,F,A)]>>true, W2),
+    assertion(world_problem(W2, floats(part1))),
+    world_set_held(W0, part1, W3),
+    assertion(world_problem(W3, held_away(part1))).
+
 :- end_tests(world).
