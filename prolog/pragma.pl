@@ -85,7 +85,7 @@
 pragma_options(Os) :-
     must_be(list, Os),
     forall(member(O, Os),
-           (   O =.. [K, V], memberchk(K, [goals, quiet, port, answers])
+           (   O =.. [K, V], memberchk(K, [goals, quiet, port, answers, trace])
            ->  retractall(option_(K, _)), assertz(option_(K, V))
            ;   domain_error(pragma_option, O)
            )).
@@ -95,6 +95,7 @@ default_option(goals, false).
 default_option(quiet, false).
 default_option(port, none).
 default_option(answers, true).
+default_option(trace, false).
 
 %!  pragma_set_line_reader(:Reader) is det.
 %
@@ -524,9 +525,10 @@ ref_one(which(T, Ns), _, ask(which(T, Ns))).
 %   D is D0 with "it" moved to the clause's focus.
 interpret(Clause, W, D0, D, Outcome) :-
     (   clause_form(Clause, Forms)
-    ->  interpret_forms(Forms, W, D0, D, Outcome)
-    ;   D = D0, Outcome = error('I don''t understand.')
-    ).
+    ->  once(interpret_forms(Forms, W, D0, D1, Outcome1))
+    ;   D1 = D0, Outcome1 = error('I don''t understand.')
+    ),
+    D = D1, Outcome = Outcome1.
 
 interpret_forms([F], W, D0, D, Out) :- !,
     form_outcome(F, W, D0, Out0, Focus),
@@ -1093,6 +1095,10 @@ goal_english(G, T) :- goal_line(G, T).
 %   Status is ok, failed or quit.  Prints the answers, the planner's
 %   report (unless quiet) and every message.
 pragma_line(Input, Status) :-
+    (   option(trace, true)
+    ->  format("  term: ~W~n", [Input, [quoted(true), max_depth(0)]])
+    ;   true
+    ),
     catch(line_(Input, Status0), E,
           ( message_to_text(E, T), format("Internal error: ~w~n", [T]), Status0 = failed )),
     Status = Status0,

@@ -102,5 +102,5 @@ install: rvg ../prolog/pragma.qlf
 	if [ -f ../prolog/pragma.qlf ]; then install -m 644 ../prolog/pragma.qlf $(DESTDIR)$(PREFIX)/share/rvg/prolog/; fi
 
 clean:
-	rm -f rvg rvg-asan test_unit bench_rvg fuzz_load fuzz_sent *.o
+	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent *.o ../prolog/pragma.qlf
 	rm -rf fuzz-corpus fuzz-sent-corpus crash-* leak-* timeout-* oom-*

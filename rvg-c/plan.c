@@ -199,11 +199,11 @@ int rvg_plan_options(const rvg_plan_opts *o)
   if (!started) return -1;
   fid_t fid = PL_open_foreign_frame();
   term_t l = PL_new_term_ref(), h = PL_new_term_ref(), v = PL_new_term_ref();
-  const char *names[] = { "goals", "quiet", "answers", "port" };
+  const char *names[] = { "goals", "quiet", "answers", "trace", "port" };
+  int flags[] = { o->goals, o->quiet, o->answers, o->trace };
   int ok = PL_put_nil(l);
-  for (int i = 3; i >= 0 && ok; i--) {
-    const char *val = i == 0 ? (o->goals ? "true" : "false") : i == 1 ? (o->quiet ? "true" : "false")
-                    : i == 2 ? (o->answers ? "true" : "false") : (o->port ? o->port : "none");
+  for (int i = 4; i >= 0 && ok; i--) {
+    const char *val = i < 4 ? (flags[i] ? "true" : "false") : (o->port ? o->port : "none");
     ok = put_atom(v, val) && PL_cons_functor(h, PL_new_functor(PL_new_atom(names[i]), 1), v)
          && PL_cons_list(l, h, l);
   }

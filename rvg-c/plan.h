@@ -22,6 +22,7 @@ typedef struct rvg_plan_opts {
   int goals;                         /* print "goal: G" before each goal */
   int quiet;                         /* hide the planner's own report */
   int answers;                       /* a person or a pipe can answer */
+  int trace;                         /* print the term each line crosses as */
   const char *port;                  /* robot port for "connect", or NULL */
 } rvg_plan_opts;
 

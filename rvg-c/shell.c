@@ -197,7 +197,7 @@ static int open_session(session *S, const rvg_options *o)
     fprintf(stderr, "rvg: cannot start the planner (%s): %s\n", buf, err);
     return -1;
   }
-  rvg_plan_opts po = { o->goals, o->quiet, S->mode != IN_ARGS, o->port };
+  rvg_plan_opts po = { o->goals, o->quiet, S->mode != IN_ARGS, o->trace, o->port };
   if (rvg_plan_options(&po) < 0) { fprintf(stderr, "rvg: cannot set Pragma's options\n"); return -1; }
   return 0;
 }
