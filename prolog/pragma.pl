@@ -16,8 +16,11 @@
                   the token's first lexicon entry ([] when unknown)
           Result  parse(Frames)                 the accepted path's CPSR
                   unknown(Index, Suggestions)   token Index is not a word
-                  fail(WordIndex, Trace)        no parse; WordIndex is the
-                                                first word no path took
+                  fail(WordIndex, Limit)        no parse; WordIndex is the
+                                                first word no path took;
+                                                Limit [] or budget(Steps)
+                                                when the parser's limit of
+                                                production tests ran out
           Frames  [frame(Role, Words), ...]     in CPSR order; Role is the
                   grammar's `open` role (act, np, pp, ...), `and` between
                   clauses, `end` after a sentence's final punctuation
@@ -1112,6 +1115,9 @@ line_(input(_, Tokens, unknown(I, Sugg)), failed) :- !,
         format("I don't know the word \"~w\". Did you mean ~w?~n", [Tok, ST])
     ;   format("I don't know the word \"~w\".~n", [Tok])
     ).
+line_(input(_, Tokens, fail(_, budget(N))), failed) :- !,
+    length(Tokens, NT),
+    format("That sentence is too long or too ambiguous for me: ~d words took more than ~D parse steps, my limit. Please say it in shorter sentences.~n", [NT, N]).
 line_(input(Text, Tokens, fail(I, _Trace)), failed) :- !,
     length(Tokens, N),
     (   I < N, nth0(I, Tokens, t(Tok, _, _)), \+ memberchk(Tok, ['.', '?'])
@@ -1386,7 +1392,12 @@ perform_goals([G|Gs], D0, D) :-
         perform_goals(Gs, D1, D)
     ;   ( planner:last_failure(R) -> reason_text(R, RT) ; RT = 'it could not be done' ),
         goal_english(G, E),
-        (   D0 > 0
+        (   option(quiet, false), \+ pragma_goal(G)
+        ->  (   D0 > 0              % the planner's report said why
+            ->  format("The steps before it were done; the rest were not.~n")
+            ;   true
+            )
+        ;   D0 > 0
         ->  format("I could not ~w: ~w. The steps before it were done; the rest were not.~n", [E, RT])
         ;   format("I could not ~w: ~w.~n", [E, RT])
         ),

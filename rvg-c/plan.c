@@ -374,7 +374,10 @@ int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s)
     ok = put_unknown(r, p, s);
   } else if (ok) {
     term_t i = PL_new_term_ref(), tr = PL_new_term_ref();
-    ok = PL_put_integer(i, furthest_word(p)) && PL_put_nil(tr) &&
+    /* the parser's one real limit: production tests per sentence */
+    ok = PL_put_integer(i, furthest_word(p)) &&
+         (p->exhausted ? PL_unify_term(tr, PL_FUNCTOR_CHARS, "budget", 1, PL_LONG, p->budget)
+                       : PL_put_nil(tr)) &&
          PL_cons_functor(r, PL_new_functor(PL_new_atom("fail"), 2), i, tr);
   }
   ok = ok && PL_put_term(a + 2, r) &&

@@ -138,6 +138,36 @@ echo "where is part1?" >> "$WORK/garbled"
 same "garbled: no internal error" 0 "$(grep -c 'Internal error' "$WORK/garbled.out")"
 same "garbled: the shell goes on to the end" "yes" "$(tail -1 "$WORK/garbled.out" | grep -q '^part1 is at' && echo yes)"
 
+# -- random English commands never make an unsafe world: 3 seeded runs of
+#    40 commands each on the six-part cell, with the planner's world-file
+#    rules (world_problem/2) checked after every one, whatever it did
+CHECK='?- current_world(W), \+ world:world_problem(W, _)'
+for seed in 1 2 3; do
+  awk -v seed=$seed 'BEGIN { srand(seed)
+      split("part1 part2 part3 part4 part5 part6", p, " ")
+      for (k = 0; k < 40; k++) {
+        a = p[1 + int(rand() * 6)]; b = p[1 + int(rand() * 6)]; c = p[1 + int(rand() * 6)]
+        x = 2 + int(rand() * 8); y = -6 + int(rand() * 12); r = rand()
+        if (r < 0.25) print "put " a " on " b
+        else if (r < 0.45) print "put " a " at " x " " y " 0"
+        else if (r < 0.60) print "pick up " a
+        else if (r < 0.70) print "put it down"
+        else if (r < 0.78) print "stack " a " on " b " on " c " at " x " " y " 0"
+        else if (r < 0.84) print "assemble " a " and " b " at " x " " y " 0"
+        else if (r < 0.90) print "pick up " a " and put it on " b
+        else if (r < 0.95) print "rotate the gripper 90 degrees"
+        else print "open the gripper" } }' > "$WORK/cmds.$seed"
+  set --
+  while IFS= read -r c; do set -- "$@" -c "$c" -c "$CHECK"; done < "$WORK/cmds.$seed"
+  "$RVG" --world "$W/six_parts.pl" --quiet --yes "$@" > "$WORK/prop.$seed" 2>&1
+  same "random English, seed $seed: the world stays safe" "40 0" \
+    "$(grep -c '^yes$' "$WORK/prop.$seed") $(grep -c '^no' "$WORK/prop.$seed")"
+  same "random English, seed $seed: no internal error" 0 "$(grep -c 'Internal error' "$WORK/prop.$seed")"
+done
+# and some of them did something (the test can fail)
+n=$(cat "$WORK"/prop.* | grep -c 'Nothing was done\|is not\|cannot\|I ')
+[ "$(cat "$WORK"/prop.* | wc -l)" -gt 120 ] && ok || bad "random English: too little output ($n refusals)"
+
 echo "rvg requests: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
