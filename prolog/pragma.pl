@@ -1067,7 +1067,7 @@ goal_line(G, T) :-
 
 arg_text(A, T) :- is_list(A), !, list_text(A, T).
 arg_text(A, T) :- number(A), !, num_text(A, T).
-arg_text(A, T) :- format(atom(T), "~w", [A]).
+arg_text(A, T) :- format(atom(T), "~q", [A]).
 
 goal_english(fetch(A), T) :- !, format(atom(T), "pick up ~w", [A]).
 goal_english(putOn(A, B), T) :- !, format(atom(T), "put ~w on ~w", [A, B]).
@@ -1420,16 +1420,20 @@ run_goal(G) :-
 %!  pragma_goal_text(+Text, -Status) is det.
 %
 %   Text (a string) is read as a term and called in module planner; the
-%   answer is yes, no (with the planner's reason) or the error.  halt/0,1
-%   and exitsys/0 are refused: they would end rvg from inside a query.
+%   answer is yes, no (with the planner's reason) or the error.  Halting
+%   is refused (halt_guard/0): it would end rvg from inside a query.
 pragma_goal_text(Text, Status) :-
     catch(term_string(Goal, Text), E, true),
     (   nonvar(E)
     ->  message_to_text(E, M), format("Prolog error: ~w~n", [M]), Status = failed
-    ;   leaves_prolog(Goal)
-    ->  format("Prolog error: halt and exitsys would end rvg; say quit~n"), Status = failed
-    ;   catch(( planner:Goal -> R = yes ; R = no ), E2, R = error(E2)),
-        (   R == yes -> format("yes~n"), Status = ok
+    ;   retractall(halt_refused_),
+        setup_call_cleanup(assertz(in_user_goal_),
+                           catch(( planner:Goal -> R0 = yes ; R0 = no ), E2, R0 = error(E2)),
+                           retractall(in_user_goal_)),
+        (   retract(halt_refused_) -> R = halted ; R = R0 ),
+        (   R == halted
+        ->  format("Prolog error: halt and exitsys would end rvg; say quit~n"), Status = failed
+        ;   R == yes -> format("yes~n"), Status = ok
         ;   R == no
         ->  (   planner:last_failure(Why) -> format("no: ~w~n", [Why]) ; format("no~n") ),
             Status = failed
@@ -1439,9 +1443,18 @@ pragma_goal_text(Text, Status) :-
     ),
     flush_output.
 
-leaves_prolog(Goal) :-
-    sub_term(T, Goal), nonvar(T),
-    ( T == halt ; T = halt(_) ; T == exitsys ), !.
+%   The halt guard is semantic: whatever a goal calls to halt (halt/0,1,
+%   exitsys/0, a goal built at run time), the at_halt hook cancels it
+%   while a "?-" goal runs, and halt then fails.
+:- dynamic in_user_goal_/0, halt_refused_/0.
+:- at_halt(halt_guard).
+
+halt_guard :-
+    (   in_user_goal_
+    ->  assertz(halt_refused_),
+        cancel_halt('halt would end rvg; say quit')
+    ;   true
+    ).
 
 message_to_text(E, T) :-
     catch(( message_to_codes(E, Cs) -> string_codes(S, Cs) ; term_string(E, S) ), _, term_string(E, S)),

@@ -18,7 +18,7 @@ FUZZ_TIME ?= 60
 CLANG   ?= $(shell command -v clang || command -v clang-14 || echo clang)
 PEER    ?= ../../shared/peer-rvg
 
-CORE    := vec.c scan.c syn.c lex.c parse.c
+CORE    := vec.c file.c scan.c syn.c lex.c parse.c
 APP     := $(CORE) plan.c shell.c edit.c main.c
 HDRS    := $(wildcard *.h)
 

@@ -13,6 +13,7 @@
 */
 #include <ctype.h>
 #include <stdio.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -231,8 +232,9 @@ static void list_grep(const char *text, const char *prefix)
 
 static int save(editor *E, const char *syn, const char *lex)
 {
-  if (rvg_syn_write(E->g, syn) < 0 || rvg_lex_write(E->x, lex) < 0) {
-    printf("cannot write %s / %s\n", syn, lex);
+  char err[PATH_MAX + 256];
+  if (rvg_syn_write(E->g, syn, err, sizeof err) < 0 || rvg_lex_write(E->x, lex, err, sizeof err) < 0) {
+    printf("cannot save: %s\n", err);
     return -1;
   }
   printf("saved %s and %s\n", syn, lex);

@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "scan.h"
+#include "file.h"
 #include "lex.h"
 
 typedef struct loader {
@@ -439,12 +440,14 @@ static void write_sem(FILE *f, const rvg_lexicon *x, const rvg_word *v)
   }
 }
 
-int rvg_lex_write(const rvg_lexicon *x, const char *path)
+static void print_rvg_lex_write(FILE *f, const void *ctx)
 {
-  FILE *f = fopen(path, "w");
-  if (!f) return -1;
-  rvg_lex_print(x, f);
-  return fclose(f) == 0 ? 0 : -1;
+  rvg_lex_print((const rvg_lexicon *)ctx, f);
+}
+
+int rvg_lex_write(const rvg_lexicon *x, const char *path, char *err, size_t errsize)
+{
+  return rvg_file_replace(path, print_rvg_lex_write, x, err, errsize);
 }
 
 void rvg_lex_print(const rvg_lexicon *x, FILE *f)

@@ -83,7 +83,7 @@ int rvg_lex_suggest(const rvg_lexicon *x, const char *word, char out[][64], int 
 /* The value of attribute key on entry e, or NULL. */
 const char *rvg_lex_attr(const rvg_entry *e, const char *key);
 /* Write the lexicon back in .lex format (used by the editor). */
-int rvg_lex_write(const rvg_lexicon *x, const char *path);
+int rvg_lex_write(const rvg_lexicon *x, const char *path, char *err, size_t errsize);
 /* The same text to an open stream. */
 void rvg_lex_print(const rvg_lexicon *x, FILE *f);
 

@@ -32,6 +32,7 @@ static void usage(FILE *f)
     "  --reset            re-initialize the world before each -c sentence\n"
     "  --world FILE       start from a world file (planner initialize/1)\n"
     "  --echo             print each sentence (\"> ...\") before its output\n"
+    "  --prolog           let lines starting \"?-\" run as planner goals (any Prolog)\n"
     "  --yes / --no       answer the system's own questions yes / no\n");
 }
 
@@ -63,6 +64,7 @@ int main(int argc, char **argv)
     else if (!strcmp(a, "--quiet")) o.quiet = 1;
     else if (!strcmp(a, "--reset")) o.reset = 1;
     else if (!strcmp(a, "--echo")) o.echo = 1;
+    else if (!strcmp(a, "--prolog")) o.prolog = 1;
     else if (!strcmp(a, "--world")) { NEED(); o.world = next; }
     else if (!strcmp(a, "--yes")) o.answer = 'y';
     else if (!strcmp(a, "--no")) o.answer = 'n';

@@ -153,7 +153,7 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
       } else if ((ch == '\'' || ch == '"') && strchr(c + 1, (char)ch)) {
         const char *end = strchr(c + 1, (char)ch);
         *out++ = (char)ch;
-        for (c++; c < end; c++) if (!isspace((unsigned char)*c)) *out++ = (char)tolower((unsigned char)*c);
+        for (c++; c < end; c++) *out++ = *c;   /* a quoted name exactly as typed */
         *out++ = (char)ch;
         c = end + 1;
       } else {

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "scan.h"
+#include "file.h"
 
 void rvg_scan_init(rvg_scan *s, const char *file, const char *src,
                    size_t len, char *err, size_t errsize)
@@ -119,24 +120,5 @@ int rvg_scan_error(rvg_scan *s, const char *fmt, ...)
 
 char *rvg_scan_slurp(const char *path, size_t *len, char *err, size_t errsize)
 {
-  FILE *f = fopen(path, "rb");
-  if (!f) { snprintf(err, errsize, "%s: %s", path, strerror(errno)); return NULL; }
-  size_t cap = 4096, n = 0;
-  char *buf = malloc(cap);
-  if (!buf) { fclose(f); snprintf(err, errsize, "%s: out of memory", path); return NULL; }
-  for (;;) {
-    if (n + 1 >= cap) {
-      char *nb = realloc(buf, cap * 2);
-      if (!nb) { free(buf); fclose(f); snprintf(err, errsize, "%s: out of memory", path); return NULL; }
-      buf = nb; cap *= 2;
-    }
-    size_t r = fread(buf + n, 1, cap - n - 1, f);
-    if (r == 0) break;
-    n += r;
-  }
-  if (ferror(f)) { free(buf); fclose(f); snprintf(err, errsize, "%s: read error", path); return NULL; }
-  fclose(f);
-  buf[n] = '\0';
-  *len = n;
-  return buf;
+  return rvg_file_read(path, len, err, errsize);
 }

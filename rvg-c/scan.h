@@ -47,7 +47,8 @@ int rvg_scan_error(rvg_scan *s, const char *fmt, ...)
   __attribute__((format(printf, 2, 3)));
 /* A printable rendering of the current token for messages. */
 const char *rvg_scan_what(const rvg_scan *s);
-/* Read a whole file into a malloc'd NUL-terminated buffer. */
+/* Read a whole regular file (bounded, never blocking: file.h) into a
+** malloc'd NUL-terminated buffer. */
 char *rvg_scan_slurp(const char *path, size_t *len, char *err,
                      size_t errsize);
 

@@ -159,6 +159,10 @@ static int run_sentence(session *S, const char *line)
   if (strspn(line, " \t\r\n") == strlen(line)) return 0;
   const char *t = line + strspn(line, " \t");
   if (!strncmp(t, "?-", 2)) {          /* a Prolog goal for the planner */
+    if (!S->o->prolog) {
+      printf("Lines starting \"?-\" are Prolog goals; they run only when rvg is started with --prolog.\n");
+      return -1;
+    }
     size_t n = strlen(t + 2);
     char *goal = malloc(n + 1);
     if (!goal) return -1;

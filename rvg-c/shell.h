@@ -19,6 +19,7 @@ typedef struct rvg_options {
   int reset;                         /* --reset */
   int answer;                        /* 'y', 'n' or 0 (ask when interactive) */
   int echo;                          /* --echo: print "> SENTENCE" first */
+  int prolog;                        /* --prolog: "?- Goal" lines run */
   const char *world;                 /* --world: initialize(File) first */
   char **cmds;                       /* -c sentences */
   int ncmds;                         /* how many */

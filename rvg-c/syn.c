@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "scan.h"
+#include "file.h"
 #include "syn.h"
 
 typedef struct loader {
@@ -308,12 +309,14 @@ static void write_vec(FILE *f, const rvg_grammar *g, const rvg_word *v,
   }
 }
 
-int rvg_syn_write(const rvg_grammar *g, const char *path)
+static void print_rvg_syn_write(FILE *f, const void *ctx)
 {
-  FILE *f = fopen(path, "w");
-  if (!f) return -1;
-  rvg_syn_print(g, f);
-  return fclose(f) == 0 ? 0 : -1;
+  rvg_syn_print((const rvg_grammar *)ctx, f);
+}
+
+int rvg_syn_write(const rvg_grammar *g, const char *path, char *err, size_t errsize)
+{
+  return rvg_file_replace(path, print_rvg_syn_write, g, err, errsize);
 }
 
 void rvg_syn_print(const rvg_grammar *g, FILE *f)

@@ -62,7 +62,7 @@ int rvg_syn_find(const rvg_grammar *g, const char *name);
 /* Index of a feature, or -1. */
 int rvg_syn_feature(const rvg_grammar *g, const char *name);
 /* Write the grammar back in .syn format (used by the editor). */
-int rvg_syn_write(const rvg_grammar *g, const char *path);
+int rvg_syn_write(const rvg_grammar *g, const char *path, char *err, size_t errsize);
 /* The same text to an open stream. */
 void rvg_syn_print(const rvg_grammar *g, FILE *f);
 /* Recompute init and lexes after the editor changed productions. */

@@ -28,13 +28,13 @@ W
 for s in "stack part1 on part2 on part3 at 3 3 0" \
          "Stack the small red cube on the green cube on the big blue block at [3,3,0]." \
          "please stack part1 on part2 on part3 at (3, 3, 0)"; do
-  "$RVG" --world "$ROOT/tests/worlds/appendix_f.pl" --quiet -c "$s" -c "?- world" > "$tmp.out" 2>&1
+  "$RVG" --world "$ROOT/tests/worlds/appendix_f.pl" --quiet --prolog -c "$s" -c "?- world" > "$tmp.out" 2>&1
   check "Appendix F: $s" "$tmp.f" "$tmp.out"
 done
 # 2. The assembly of 3.2.4 in English = the planner's goal typed in Prolog.
 ( cd "$ROOT" && swipl -q -g "create_prolog_flag(rvg_embedded,true,[]),use_module(prolog/planner),autoAnswer(yes),with_output_to(string(_),assemble(part1,part2,[8,0,0])),world" -t halt ) > "$tmp.want" 2>&1
 echo yes >> "$tmp.want"
-"$RVG" --quiet -c "assemble part1 and part2 at 8 0 0" -c "?- world" > "$tmp.out" 2>&1
+"$RVG" --quiet --prolog -c "assemble part1 and part2 at 8 0 0" -c "?- world" > "$tmp.out" 2>&1
 check "assemble in English = assemble/3 in Prolog" "$tmp.want" "$tmp.out"
 # 3. Conjoined commands and "it", then questions about the result.
 "$RVG" --quiet -c "pick up part3 and put it at 2 5 0" -c "where is part3?" -c "what is the gripper holding?" > "$tmp.out" 2>&1
@@ -72,18 +72,31 @@ for s in "put part1 on part9" "fly to the moon" "pick up the cube" "stack part1 
 done
 # 6b. Prolog errors from the planner come back as messages, never a crash,
 #     a debugger prompt or an exit; the shell goes on with the next sentence.
-"$RVG" --quiet -c "?- throw(oops)" -c "?- foo(" -c "?- atom_length(X, Y)" -c "?- halt" \
+"$RVG" --quiet --prolog -c "?- throw(oops)" -c "?- foo(" -c "?- atom_length(X, Y)" -c "?- halt" \
+  -c "?- X = halt, call(X)" -c "?- exitsys" -c "?- halt(3)" \
   -c "?- loc(part1, [5,5,0], _)" -c "where is part1?" > "$tmp.out" 2>&1; rc=$?
 cat > "$tmp.want" <<'W'
 Prolog error: Unknown message: oops
 Prolog error: Syntax error: Unexpected end of clause
 Prolog error: atom_length/2: Arguments are not sufficiently instantiated
 Prolog error: halt and exitsys would end rvg; say quit
+Prolog error: halt and exitsys would end rvg; say quit
+Exiting to the operating system.
+Prolog error: halt and exitsys would end rvg; say quit
+Prolog error: halt and exitsys would end rvg; say quit
 yes
 part1 is at [5,5,0], on the table.
 W
 check "Prolog errors are messages" "$tmp.want" "$tmp.out"
 [ "$rc" = 1 ] && pass=$((pass+1)) || { fail=$((fail+1)); echo "e2e FAILED: status after Prolog errors was $rc, not 1"; }
+# 6c. Without --prolog, a "?-" line runs nothing: not even a goal that
+#     would write a file.
+"$RVG" --quiet -c "?- open(pwned, write, S), close(S)" > "$tmp.out" 2>&1; rc=$?
+printf '%s\n' 'Lines starting "?-" are Prolog goals; they run only when rvg is started with --prolog.' > "$tmp.want"
+check "?- needs --prolog" "$tmp.want" "$tmp.out"
+[ "$rc" = 1 ] && [ ! -e pwned ] && pass=$((pass+1)) || { fail=$((fail+1)); echo "e2e FAILED: a ?- line ran without --prolog (rc=$rc)"; }
+printf '%s\n' "?- open(pwned2, write, S), close(S)" "where is part1?" | "$RVG" --quiet > "$tmp.out" 2>&1
+[ ! -e pwned2 ] && pass=$((pass+1)) || { fail=$((fail+1)); echo "e2e FAILED: a piped ?- line ran without --prolog"; }
 # 7. Sentences on standard input, the shell without a terminal.
 printf '%s\n' "move the arm to 5 5 5" "where is the arm?" | "$RVG" --quiet > "$tmp.out" 2>&1
 printf '%s\n' "The arm is at [5,5,5]." > "$tmp.want"
@@ -112,6 +125,27 @@ grep -v '^#' "$ROOT/tests/rvg/corpus.tsv" | cut -f1 | grep -v '^$' > "$tmp.sent"
 "$RVG" --syntax-only --grammar "$ROOT/lexicon/robot.syn" --lexicon "$ROOT/lexicon/robot.lex" < "$tmp.sent" > "$tmp.a"
 "$RVG" --syntax-only --grammar "$tmp.s2.syn" --lexicon "$tmp.s2.lex" < "$tmp.sent" > "$tmp.b"
 check "editor save round-trips the robot grammar" "$tmp.a" "$tmp.b"
+# 8b. Only regular files are read, bounded, never blocking; the Editor's
+#     save replaces a file atomically, through a symlink, never a directory.
+out=$(timeout 10 "$RVG" --syntax-only --grammar /dev/zero --lexicon "$ROOT/lexicon/robot.lex" < "$tmp.sent" 2>&1); rc=$?
+[ "$rc" = 1 ] && [ "$out" = "rvg: /dev/zero: is not a regular file" ] && pass=$((pass+1)) || {
+  fail=$((fail+1)); echo "e2e FAILED: /dev/zero as a grammar (rc=$rc): $out"; }
+mkfifo "$tmp.fifo"
+out=$(timeout 10 "$RVG" --syntax-only --grammar "$tmp.fifo" --lexicon "$ROOT/lexicon/robot.lex" < "$tmp.sent" 2>&1); rc=$?
+[ "$rc" = 1 ] && [ "$out" = "rvg: $tmp.fifo: is not a regular file" ] && pass=$((pass+1)) || {
+  fail=$((fail+1)); echo "e2e FAILED: a FIFO as a grammar (rc=$rc): $out"; }
+cp "$tmp.syn" "$tmp.real.syn"; ln -s "$tmp.real.syn" "$tmp.link.syn"; chmod 640 "$tmp.real.syn"
+printf '%s\n' "add e shove cat VERB attr task put" "save $tmp.link.syn $tmp.s3.lex" "quit" \
+  | "$RVG" edit --grammar "$tmp.syn" --lexicon "$tmp.lex" > "$tmp.out" 2>&1
+[ -L "$tmp.link.syn" ] && [ "$(stat -c %a "$tmp.real.syn")" = 640 ] && grep -q '^ordering_features' "$tmp.real.syn" \
+  && grep -q '^e shove' "$tmp.s3.lex" && pass=$((pass+1)) || {
+  fail=$((fail+1)); echo "e2e FAILED: save through a symlink keeps the link and the mode"; cat "$tmp.out"; }
+mkdir "$tmp.dir.syn"
+printf '%s\n' "save $tmp.dir.syn $tmp.s4.lex" "quit" | "$RVG" edit --grammar "$tmp.syn" --lexicon "$tmp.lex" > "$tmp.out" 2>&1
+grep -q "cannot save: $tmp.dir.syn: is a directory; not replaced" "$tmp.out" && [ -d "$tmp.dir.syn" ] \
+  && [ -z "$(ls "$(dirname "$tmp")" | grep "$(basename "$tmp").dir.syn.")" ] && pass=$((pass+1)) || {
+  fail=$((fail+1)); echo "e2e FAILED: save over a directory is refused, nothing left behind"; cat "$tmp.out"; }
+rmdir "$tmp.dir.syn"; rm -f "$tmp.fifo" "$tmp.link.syn"
 # 9. The robot on tmsim (CALC's simulator) through --port, when it is built.
 if [ -x "$ROOT/calc/tmsim" ] && [ -f "$ROOT/prolog/robot.pl" ]; then
   "$ROOT/calc/tmsim" --link "$tmp.tty" --log "$tmp.tmlog" --quiet > /dev/null 2>&1 &

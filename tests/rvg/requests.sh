@@ -87,8 +87,13 @@ same "a world path with apostrophes" "5" "$out"
 # -- a quoted name is a name, never code
 out=$("$RVG" --quiet -c "insert a cube called \"a);shell('touch pwned');x=(y\" at 3 3 0" \
       -c "how many parts are there?" 2>&1 | lines)
-same "quoted name" "4: part1, part2, part3 and a);shell('touchpwned');x=(y." "$out"
+same "quoted name" "4: part1, part2, part3 and a);shell('touch pwned');x=(y." "$out"
 [ ! -e pwned ] && [ ! -e touchpwned ] && ok || bad "quoted name ran code"
+
+# -- a quoted name keeps its spaces and case, in every sentence
+out=$("$RVG" --quiet --goals -c "insert a red cube called 'My Part' at 3 3 0" -c "put 'My Part' on part3" \
+      -c "what is on part3?" 2>&1 | grep -v set_attr | lines)
+same "a name with a space" "goal: insert('My Part',[3,3,0],[1.5,1.5,1.5]) | goal: putOn('My Part',part3) | answer: My Part is on part3." "$out"
 
 # -- questions back, answered by the next line of a pipe
 q() { printf '%s\n' "$@" | "$RVG" --quiet --goals 2>&1 | lines; }
@@ -159,7 +164,7 @@ for seed in 1 2 3; do
         else print "open the gripper" } }' > "$WORK/cmds.$seed"
   set --
   while IFS= read -r c; do set -- "$@" -c "$c" -c "$CHECK"; done < "$WORK/cmds.$seed"
-  "$RVG" --world "$W/six_parts.pl" --quiet --yes "$@" > "$WORK/prop.$seed" 2>&1
+  "$RVG" --world "$W/six_parts.pl" --quiet --yes --prolog "$@" > "$WORK/prop.$seed" 2>&1
   same "random English, seed $seed: the world stays safe" "40 0" \
     "$(grep -c '^yes$' "$WORK/prop.$seed") $(grep -c '^no' "$WORK/prop.$seed")"
   same "random English, seed $seed: no internal error" 0 "$(grep -c 'Internal error' "$WORK/prop.$seed")"
