@@ -71,6 +71,7 @@ bench: bench_rvg
 	  END { printf "ratio  DCG ns/word / RVG ns/word: backtrack %.1fx, queue %.1fx\n", d/ns["backtrack"], d/ns["queue"] }' bench.out
 	@rm -f bench.out bench-tokens.txt
 	@$(MAKE) -s --no-print-directory -C ../calc tmsim && $(MAKE) -s --no-print-directory all bench_seam && ./bench_seam ..
+	@sh ../tests/rvg/bench_memory.sh ./rvg
 
 # Sentence to first @STEP byte on the serial line, and start-up, of rvg
 # against the planner's own toplevel (tmsim behind a pty of its own).
