@@ -86,7 +86,11 @@ fuzz_load: fuzz_load.c $(CORE) $(HDRS)
 fuzz_sent: fuzz_sent.c $(CORE) $(HDRS)
 	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_sent.c $(CORE) -lm
 
-fuzz: fuzz_load fuzz_sent
+# The C-to-Prolog boundary: any line through plan.c into Pragma.
+fuzz_seam: fuzz_seam.c plan.c $(CORE) $(HDRS)
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(SWIPL_CFLAGS) -o $@ fuzz_seam.c plan.c $(CORE) $(SWIPL_LIBS) -lm
+
+fuzz: fuzz_load fuzz_sent fuzz_seam
 	mkdir -p fuzz-corpus fuzz-sent-corpus
 	grep -v '^#' ../tests/rvg/corpus.tsv | cut -f1 | split -l 1 - fuzz-sent-corpus/s
 	{ cat ../lexicon/robot.syn; echo '%%LEX'; cat ../lexicon/robot.lex; } > fuzz-corpus/robot
@@ -94,6 +98,8 @@ fuzz: fuzz_load fuzz_sent
 	printf 'ordering_features A B\nproductions\np X cond +A change -A..B action lex\ninitfinal X\n%%%%LEX\nentries\ne a cat X\n' > fuzz-corpus/mini
 	./fuzz_load -max_total_time=$(FUZZ_TIME) -max_len=16384 -timeout=10 fuzz-corpus
 	./fuzz_sent -max_total_time=$(FUZZ_TIME) -max_len=2048 -timeout=10 fuzz-sent-corpus
+	mkdir -p fuzz-seam-corpus && cp fuzz-sent-corpus/* fuzz-seam-corpus/
+	ASAN_OPTIONS=detect_leaks=0 ./fuzz_seam -max_total_time=$(FUZZ_TIME) -max_len=512 -timeout=10 fuzz-seam-corpus
 
 install: rvg ../prolog/pragma.qlf
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/rvg/lexicon $(DESTDIR)$(PREFIX)/share/rvg/prolog
@@ -103,5 +109,5 @@ install: rvg ../prolog/pragma.qlf
 	if [ -f ../prolog/pragma.qlf ]; then install -m 644 ../prolog/pragma.qlf $(DESTDIR)$(PREFIX)/share/rvg/prolog/; fi
 
 clean:
-	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent *.o ../prolog/pragma.qlf
-	rm -rf fuzz-corpus fuzz-sent-corpus crash-* leak-* timeout-* oom-*
+	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent fuzz_seam *.o ../prolog/pragma.qlf
+	rm -rf fuzz-corpus fuzz-sent-corpus fuzz-seam-corpus crash-* leak-* timeout-* oom-*
