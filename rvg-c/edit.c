@@ -6,7 +6,8 @@
 ** column throughout the grammar and lexicon, try the result on
 ** sentences with the Parser, and save it or not.  This editor keeps the
 ** grammar and lexicon as canonical text (one production or entry per
-** line, every vector item spelled out, macros expanded), applies each
+** line, every vector item spelled out, macros expanded, the comment lines
+** before each production, entry and section kept), applies each
 ** command to the text and reloads both files through the ordinary
 ** loaders, so an edit that would leave a broken grammar is refused with
 ** the loader's own file:line:column message and nothing changes.
@@ -90,7 +91,7 @@ static char *map_lines(const char *text, char *(*fn)(const char *line, const cha
     const char *nl = strchr(p, '\n');
     size_t n = nl ? (size_t)(nl - p) : strlen(p);
     char *line = strndup(p, n);
-    char *r = line ? fn(line, arg, arg2) : NULL;
+    char *r = !line ? NULL : line[0] == '%' ? strdup(line) : fn(line, arg, arg2);   /* comments stay */
     if (r) { fprintf(f, "%s\n", r); free(r); }
     free(line);
     p += n + (nl ? 1 : 0);

@@ -6,8 +6,9 @@
 ** to Pragma (prolog/pragma.pl) in the embedded SWI-Prolog: accepted
 ** parses are interpreted, rehearsed and performed offline, unknown words
 ** get suggestions, failures a message.  The world is reset before each
-** input, questions back get no answer, and Pragma's output goes to an
-** unlinked temporary file truncated after each input.  Nothing any input
+** input, questions back get no answer, Pragma's output goes to an
+** unlinked temporary file truncated after each input, and the process
+** works in a private temporary directory (a "save the moves" lands there).  Nothing any input
 ** holds may crash this path, make it report an internal error, or be
 ** taken as code: a line that reaches pragma_line/2 and comes back with an
 ** error status from the seam itself aborts the run.
@@ -17,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <limits.h>
 #include "parse.h"
 #include "plan.h"
 #include "shell.h"
@@ -50,7 +52,10 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
   if (fd < 0 || dup2(fd, 1) < 0) abort();
   unlink(tmpl);
   close(fd);
-  if (rvg_plan_open((*argv)[0], "../prolog", no_answer, NULL, err, sizeof err) < 0) {
+  /* "save the moves" writes MOVES.MIC where we are: somewhere private */
+  static char prolog[PATH_MAX], dir[] = "/tmp/fuzz_seam_cwd.XXXXXX";
+  if (!realpath("../prolog", prolog) || !mkdtemp(dir) || chdir(dir) < 0) abort();
+  if (rvg_plan_open((*argv)[0], prolog, no_answer, NULL, err, sizeof err) < 0) {
     fprintf(stderr, "cannot start the planner: %s\n", err);
     abort();
   }

@@ -182,21 +182,23 @@ static int parse_entry(loader *L)
   memset(e, 0, sizeof *e);
   e->line = s->tline;
   e->next = -1;
+  char *lead = rvg_scan_lead(s);
   rvg_scan_next(s);
   if (is_class) {
     x->extended = 1;
     if (rvg_scan_is(s, "number")) e->cls = RVG_CLASS_NUMBER;
     else if (rvg_scan_is(s, "coord")) e->cls = RVG_CLASS_COORD;
     else if (rvg_scan_is(s, "name")) e->cls = RVG_CLASS_NAME;
-    else return rvg_scan_error(s, "Expected number, coord or name but found %s", rvg_scan_what(s));
+    else return free(lead), rvg_scan_error(s, "Expected number, coord or name but found %s", rvg_scan_what(s));
   } else if (s->kind == RVG_TOK_PUNCT) {
     if (s->text[0] == '%' || (unsigned char)s->text[0] < 33 || (unsigned char)s->text[0] > 126)
-      return rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
+      return free(lead), rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
     if (!strchr(".?#+-", s->text[0])) x->extended = 1;
   } else if (s->kind != RVG_TOK_NAME)
-    return rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
-  if (!(e->spelling = dupstr(s->text))) return rvg_scan_error(s, "out of memory");
+    return free(lead), rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
+  if (!(e->spelling = dupstr(s->text))) return free(lead), rvg_scan_error(s, "out of memory");
   x->n++;                              /* owned by x from here on */
+  e->lead = lead;
   lower(e->spelling);
   rvg_scan_next(s);
   if (!rvg_scan_is(s, "cat")) return rvg_scan_error(s, "Expected cat but found %s", rvg_scan_what(s));
@@ -253,6 +255,7 @@ rvg_lexicon *rvg_lex_parse(const rvg_grammar *g, const char *file,
   x->g = g;
   x->snw = 1;
   rvg_scan_next(s);
+  x->head = rvg_scan_lead(s);
   for (;;) {
     if (rvg_scan_is(s, "semantic_features")) {
       x->extended = 1;
@@ -267,6 +270,7 @@ rvg_lexicon *rvg_lex_parse(const rvg_grammar *g, const char *file,
       continue;
     }
     if (rvg_scan_is(s, "macros_cat")) {
+      if (!x->elead && s->cstart != s->cend && x->nsem) x->elead = rvg_scan_lead(s);
       rvg_scan_next(s);
       while (s->kind == RVG_TOK_PUNCT && s->text[0] == '#') {
         rvg_scan_next(s);
@@ -294,10 +298,22 @@ rvg_lexicon *rvg_lex_parse(const rvg_grammar *g, const char *file,
     break;
   }
   if (!rvg_scan_is(s, "entries")) { rvg_scan_error(s, "Expected entries but found %s", rvg_scan_what(s)); goto fail; }
+  if (s->cend > s->cstart) {            /* comments before entries join those before macros_cat */
+    char *l = rvg_scan_lead(s);
+    if (x->elead && l) {
+      size_t n = strlen(x->elead) + strlen(l) + 2;
+      char *both = malloc(n);
+      if (both) snprintf(both, n, "%s\n%s", x->elead, l);
+      free(l);
+      l = both;
+    }
+    if (l) { free(x->elead); x->elead = l; }
+  }
   rvg_scan_next(s);
   while (rvg_scan_is(s, "e") || rvg_scan_is(s, "class"))
     if (!parse_entry(&L)) goto fail;
   if (s->kind != RVG_TOK_EOF) { rvg_scan_error(s, "Expected e but found %s", rvg_scan_what(s)); goto fail; }
+  x->tail = rvg_scan_lead(s);
   if (rvg_lex_rehash(x) < 0) { rvg_scan_error(s, "out of memory"); goto fail; }
   return x;
 fail:
@@ -324,9 +340,10 @@ void rvg_lex_free(rvg_lexicon *x)
     rvg_entry *e = &x->e[i];
     free(e->spelling); free(e->prod); free(e->sem);
     for (int k = 0; k < e->nattr; k++) { free(e->attr[k].key); free(e->attr[k].val); }
-    free(e->attr);
+    free(e->attr); free(e->lead);
   }
   free(x->e);
+  free(x->head); free(x->elead); free(x->tail);
   for (int i = 0; i < x->nsem; i++) free(x->sem[i]);
   free(x->sem);
   for (int i = 0; i < x->nmacro; i++) { free(x->macro[i]); free(x->mbody[i]); }
@@ -452,15 +469,18 @@ int rvg_lex_write(const rvg_lexicon *x, const char *path, char *err, size_t errs
 
 void rvg_lex_print(const rvg_lexicon *x, FILE *f)
 {
+  rvg_scan_put_lead(f, x->head);
   if (x->nsem) {
     fprintf(f, "semantic_features");
     for (int i = 0; i < x->nsem; i++) fprintf(f, " %s", x->sem[i]);
     fprintf(f, "\n");
   }
+  rvg_scan_put_lead(f, x->elead);
   fprintf(f, "entries\n");                /* macros are written expanded */
   for (int i = 0; i < x->n; i++) {
     const rvg_entry *e = &x->e[i];
     static const char *cls[] = { "", "number", "coord", "name" };
+    rvg_scan_put_lead(f, e->lead);
     if (e->cls) fprintf(f, "class %s cat", cls[e->cls]);
     else fprintf(f, "e %s cat", e->spelling);
     for (int k = 0; k < e->nprod; k++) fprintf(f, " %s", x->g->prod[e->prod[k]].name);

@@ -36,6 +36,7 @@ typedef struct rvg_entry {
   int morph;                         /* RVG_MORPH_* flags */
   int line;                          /* source line, for the editor */
   int next;                          /* next entry, same spelling, or -1 */
+  char *lead;                        /* comment lines before it, or NULL */
 } rvg_entry;
 
 typedef struct rvg_lexicon {
@@ -53,6 +54,9 @@ typedef struct rvg_lexicon {
   int hsize;                         /* its size (power of two) */
   int extended;                      /* uses any extension: robot tokenizer */
   int maxwords;                      /* longest multiword spelling */
+  char *head;                        /* comments before the first line */
+  char *elead;                       /* before macros_cat and entries */
+  char *tail;                        /* after the last entry */
 } rvg_lexicon;
 
 /* Load a lexicon for grammar g; NULL with file:line:col message. */

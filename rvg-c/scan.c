@@ -50,9 +50,15 @@ enum rvg_tok_kind rvg_scan_next(rvg_scan *s)
 {
   int c;
   size_t n = 0;
+  s->cstart = s->cend = 0;
   for (;;) {                          /* skip blanks and comments */
     c = peek(s);
-    if (c == '%') { while ((c = peek(s)) != -1 && c != '\n') advance(s); continue; }
+    if (c == '%') {
+      if (s->cend == 0) s->cstart = s->pos;
+      while ((c = peek(s)) != -1 && c != '\n') advance(s);
+      s->cend = s->pos;
+      continue;
+    }
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') { advance(s); continue; }
     break;
   }
@@ -85,6 +91,17 @@ enum rvg_tok_kind rvg_scan_next(rvg_scan *s)
   s->text[1] = '\0';
   advance(s);
   return s->kind = RVG_TOK_PUNCT;
+}
+
+char *rvg_scan_lead(const rvg_scan *s)
+{
+  if (s->cend <= s->cstart) return NULL;
+  return strndup(s->src + s->cstart, s->cend - s->cstart);
+}
+
+void rvg_scan_put_lead(FILE *f, const char *lead)
+{
+  if (lead) fprintf(f, "%s\n", lead);
 }
 
 int rvg_scan_is(const rvg_scan *s, const char *t)

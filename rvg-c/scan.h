@@ -11,6 +11,7 @@
 #define rvg_scan_h
 
 #include <stddef.h>
+#include <stdio.h>
 
 enum rvg_tok_kind {
   RVG_TOK_EOF,                       /* end of input */
@@ -32,6 +33,7 @@ typedef struct rvg_scan {
   char *err;                         /* error buffer */
   size_t errsize;                    /* its size */
   int failed;                        /* an error was reported */
+  size_t cstart, cend;               /* the comments just before the token */
 } rvg_scan;
 
 /* Start scanning src (len bytes); errors go to err. */
@@ -45,6 +47,12 @@ int rvg_scan_is(const rvg_scan *s, const char *t);
 ** wins); returns 0 so callers can write `return rvg_scan_error(...)`. */
 int rvg_scan_error(rvg_scan *s, const char *fmt, ...)
   __attribute__((format(printf, 2, 3)));
+/* The comment lines just before the current token (from its first % to
+** the end of its last comment line, blank lines kept), malloc'd, or NULL
+** when there are none; the loaders keep them so that a save keeps them. */
+char *rvg_scan_lead(const rvg_scan *s);
+/* Append a kept comment block (and a newline) to f, if there is one. */
+void rvg_scan_put_lead(FILE *f, const char *lead);
 /* A printable rendering of the current token for messages. */
 const char *rvg_scan_what(const rvg_scan *s);
 /* Read a whole regular file (bounded, never blocking: file.h) into a

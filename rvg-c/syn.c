@@ -147,6 +147,7 @@ static int parse_production(loader *L)
   rvg_prod *p = &g->prod[g->nprod];
   memset(p, 0, sizeof *p);
   p->line = s->tline;
+  p->lead = rvg_scan_lead(s);
   rvg_scan_next(s);                   /* past 'p' */
   if (s->kind != RVG_TOK_NAME)
     return rvg_scan_error(s, "Expected production name but found %s", rvg_scan_what(s));
@@ -196,6 +197,7 @@ rvg_grammar *rvg_syn_parse(const char *file, const char *src, size_t len,
   if (!g) { snprintf(err, errsize, "%s: out of memory", file); return NULL; }
   g->initfinal = -1;
   rvg_scan_next(s);
+  g->lead[0] = rvg_scan_lead(s);
   if (!rvg_scan_is(s, "ordering_features")) {
     rvg_scan_error(s, "Expected ordering_features but found %s", rvg_scan_what(s));
     goto fail;
@@ -215,11 +217,13 @@ rvg_grammar *rvg_syn_parse(const char *file, const char *src, size_t len,
     rvg_scan_error(s, "out of memory"); goto fail;
   }
   if (rvg_scan_is(s, "defaultcond")) {
+    g->lead[1] = rvg_scan_lead(s);
     g->has_defcond = 1;
     rvg_scan_next(s);
     if (!parse_vector(&L, g->defcond)) goto fail;
   }
   if (rvg_scan_is(s, "boundaries")) {
+    g->lead[2] = rvg_scan_lead(s);
     while (rvg_scan_next(s) == RVG_TOK_NAME && !rvg_scan_is(s, "productions")) {
       if (find_name(g->bound, g->nbound, s->text) >= 0) {
         rvg_scan_error(s, "boundary %s is listed twice", s->text); goto fail;
@@ -230,6 +234,7 @@ rvg_grammar *rvg_syn_parse(const char *file, const char *src, size_t len,
   if (!rvg_scan_is(s, "productions")) {
     rvg_scan_error(s, "Expected productions but found %s", rvg_scan_what(s)); goto fail;
   }
+  g->lead[3] = rvg_scan_lead(s);
   rvg_scan_next(s);
   for (;;) {
     if (rvg_scan_is(s, "initfinal") || rvg_scan_is(s, "init_final")) break;
@@ -239,6 +244,7 @@ rvg_grammar *rvg_syn_parse(const char *file, const char *src, size_t len,
     if (!parse_production(&L)) goto fail;
   }
   if (g->nprod == 0) { rvg_scan_error(s, "Expected p but found %s", rvg_scan_what(s)); goto fail; }
+  g->lead[4] = rvg_scan_lead(s);
   rvg_scan_next(s);
   if (s->kind != RVG_TOK_NAME || (g->initfinal = rvg_syn_find(g, s->text)) < 0) {
     rvg_scan_error(s, "Expected production name but found %s", rvg_scan_what(s)); goto fail;
@@ -246,6 +252,7 @@ rvg_grammar *rvg_syn_parse(const char *file, const char *src, size_t len,
   if (rvg_scan_next(s) != RVG_TOK_EOF) {
     rvg_scan_error(s, "Expected end of file after initfinal but found %s", rvg_scan_what(s)); goto fail;
   }
+  g->tail = rvg_scan_lead(s);
   rvg_syn_refresh(g);
   return g;
 fail:
@@ -275,8 +282,10 @@ void rvg_syn_free(rvg_grammar *g)
   if (!g) return;
   for (int i = 0; i < g->nprod; i++) {
     free(g->prod[i].name); free(g->prod[i].cond);
-    free(g->prod[i].change); free(g->prod[i].act);
+    free(g->prod[i].change); free(g->prod[i].act); free(g->prod[i].lead);
   }
+  for (int i = 0; i < 5; i++) free(g->lead[i]);
+  free(g->tail);
   free(g->prod);
   free_names(g->feat, g->nfeat);
   free_names(g->bound, g->nbound);
@@ -321,18 +330,22 @@ int rvg_syn_write(const rvg_grammar *g, const char *path, char *err, size_t errs
 
 void rvg_syn_print(const rvg_grammar *g, FILE *f)
 {
+  rvg_scan_put_lead(f, g->lead[0]);
   fprintf(f, "ordering_features");
   for (int i = 0; i < g->nfeat; i++) fprintf(f, " %s", g->feat[i]);
   fprintf(f, "\n");
-  if (g->has_defcond) { fprintf(f, "defaultcond"); write_vec(f, g, g->defcond, NULL); fprintf(f, "\n"); }
+  if (g->has_defcond) { rvg_scan_put_lead(f, g->lead[1]); fprintf(f, "defaultcond"); write_vec(f, g, g->defcond, NULL); fprintf(f, "\n"); }
   if (g->nbound) {
+    rvg_scan_put_lead(f, g->lead[2]);
     fprintf(f, "boundaries");
     for (int i = 0; i < g->nbound; i++) fprintf(f, " %s", g->bound[i]);
     fprintf(f, "\n");
   }
+  rvg_scan_put_lead(f, g->lead[3]);
   fprintf(f, "productions\n");
   for (int i = 0; i < g->nprod; i++) {
     const rvg_prod *p = &g->prod[i];
+    rvg_scan_put_lead(f, p->lead);
     fprintf(f, "p %s cond", p->name);
     write_vec(f, g, p->cond, g->defcond);
     fprintf(f, " change");
@@ -352,5 +365,7 @@ void rvg_syn_print(const rvg_grammar *g, FILE *f)
     }
     fprintf(f, "\n");
   }
+  rvg_scan_put_lead(f, g->lead[4]);
   fprintf(f, "initfinal %s\n", g->prod[g->initfinal].name);
+  rvg_scan_put_lead(f, g->tail);
 }

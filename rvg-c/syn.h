@@ -29,6 +29,7 @@ typedef struct rvg_prod {
   int nact;                          /* how many */
   int lexes;                         /* a lex runs (it ends the list) */
   int line;                          /* source line, for the editor */
+  char *lead;                        /* comment lines before it, or NULL */
 } rvg_prod;
 
 typedef struct rvg_grammar {
@@ -45,6 +46,10 @@ typedef struct rvg_grammar {
   int nprod;                         /* how many */
   int initfinal;                     /* index of the initfinal production */
   rvg_word *init;                    /* initial state: initfinal's change on ? */
+  char *lead[5];                     /* comments before ordering_features,
+                                        defaultcond, boundaries, productions,
+                                        initfinal (each NULL if none) */
+  char *tail;                        /* comments after the last line */
 } rvg_grammar;
 
 /* Where loader warnings go (NULL = stderr) and a switch to mute them. */

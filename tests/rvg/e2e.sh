@@ -125,6 +125,10 @@ grep -v '^#' "$ROOT/tests/rvg/corpus.tsv" | cut -f1 | grep -v '^$' > "$tmp.sent"
 "$RVG" --syntax-only --grammar "$ROOT/lexicon/robot.syn" --lexicon "$ROOT/lexicon/robot.lex" < "$tmp.sent" > "$tmp.a"
 "$RVG" --syntax-only --grammar "$tmp.s2.syn" --lexicon "$tmp.s2.lex" < "$tmp.sent" > "$tmp.b"
 check "editor save round-trips the robot grammar" "$tmp.a" "$tmp.b"
+grep '^%' "$ROOT/lexicon/robot.syn" > "$tmp.c1"; grep '^%' "$tmp.s2.syn" > "$tmp.c2"
+check "editor save keeps the grammar's comments" "$tmp.c1" "$tmp.c2"
+grep '^%' "$ROOT/lexicon/robot.lex" > "$tmp.c1"; grep '^%' "$tmp.s2.lex" > "$tmp.c2"
+check "editor save keeps the lexicon's comments" "$tmp.c1" "$tmp.c2"
 # 8b. Only regular files are read, bounded, never blocking; the Editor's
 #     save replaces a file atomically, through a symlink, never a directory.
 out=$(timeout 10 "$RVG" --syntax-only --grammar /dev/zero --lexicon "$ROOT/lexicon/robot.lex" < "$tmp.sent" 2>&1); rc=$?
