@@ -147,13 +147,16 @@ static int parse_production(loader *L)
   rvg_prod *p = &g->prod[g->nprod];
   memset(p, 0, sizeof *p);
   p->line = s->tline;
-  p->lead = rvg_scan_lead(s);
+  char *lead = rvg_scan_lead(s);
   rvg_scan_next(s);                   /* past 'p' */
-  if (s->kind != RVG_TOK_NAME)
+  if (s->kind != RVG_TOK_NAME) {
+    free(lead);
     return rvg_scan_error(s, "Expected production name but found %s", rvg_scan_what(s));
+  }
   p->name = dupstr(s->text);
   p->cond = rvg_syn_newvec(g);
   p->change = rvg_syn_newvec(g);
+  p->lead = lead;
   g->nprod++;                          /* owned by g from here on */
   if (!p->name || !p->cond || !p->change) return rvg_scan_error(s, "out of memory");
   rvg_vec_copy(p->cond, g->defcond, g->nw);

@@ -151,6 +151,9 @@ static void syn_errors(void **st)
   expect_syn_error("ordering_features A B\nproductions\np X cond +B..A change\ninitfinal X\n",
                    "t.syn:3:14: range ends at A, before where it starts");
   expect_syn_error("", "t.syn:1:1: Expected ordering_features but found end of file");
+  /* a kept comment before a broken production is freed (fuzz_load found it) */
+  expect_syn_error("% head\nordering_features A\nproductions\n% lead\np +\n",
+                   "t.syn:5:3: Expected production name but found '+'");
 }
 
 static void lex_errors(void **st)
