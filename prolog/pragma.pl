@@ -1034,7 +1034,8 @@ english_help_line('  connect the robot    set the speed to 5    quit').
 english_help_line('Several commands may go in one line ("and", ", then", or separate sentences);').
 english_help_line('the whole line is checked first, and nothing moves unless all of it can be done.').
 english_help_line('Coordinates are inches: "at 3 3 0", "(3, 3, 0)" or "[3,3,0]".').
-english_help_line('"help prolog" shows the planner''s predicates (Table 3-1); "?- Goal" runs one.').
+english_help_line('"help prolog" shows the planner''s predicates (Table 3-1); "?- Goal" runs one').
+english_help_line('when rvg was started with --prolog.').
 
 show_world(W) :-
     world_objects(W, Ns),
