@@ -2,15 +2,20 @@
 # ../calc (libtmkin.a, built there by `make -C ../calc kin-all`).
 #
 #   all     micc, plus micc-san (the same under ASan/UBSan) for the tests
-#   test    golden test (Appendix C -> D, E) and negative corpus, both builds
+#   test    golden test (Appendix C -> D, E), negative corpus, usage and
+#           where-micc-writes tests (refusals, links, modes, signals), both builds
 #   bench   MIC lines/s on a large generated program; IK solves/s
-#   fuzz    libFuzzer on the whole compiler for FUZZTIME seconds (60)
+#   fuzz    libFuzzer on the whole compiler for FUZZTIME seconds (60); any
+#           sanitizer report, undefined behaviour included, stops it
 #   install micc to $(DESTDIR)$(PREFIX)/bin
 
 CC       ?= cc
 CFLAGS   ?= -O2 -g
 WARN     := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-SAN      := -fsanitize=address,undefined -fno-omit-frame-pointer
+# Undefined behaviour stops the program (an abort, a failed test, a fuzzer
+# crash) instead of printing a message and going on.
+SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZSAN  := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 FUZZTIME ?= 60
@@ -19,7 +24,7 @@ FUZZCC   ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/n
 CALC     := ../calc
 MCFLAGS  := $(CFLAGS) $(WARN) -std=c11 -D_GNU_SOURCE -I$(CALC)
 SRCS     := micc_buf.c micc_diag.c micc_lex.c micc_parse.c micc_code.c micc_list.c micc.c
-HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h download.h $(CALC)/tm_proto.h
+HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h download.h micc_out.h $(CALC)/tm_proto.h
 DL_LIBS  := $(CALC)/libtmlink.a $(shell pkg-config --libs libserialport 2>/dev/null || echo -lserialport) -lutil
 OBJS     := $(SRCS:.c=.o)
 SANOBJS  := $(SRCS:.c=.san.o)
@@ -39,18 +44,18 @@ $(CALC)/libtmkin.a $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a: kin
 %.san.o: %.c $(HDRS)
 	$(CC) $(MCFLAGS) $(SAN) -c -o $@ $<
 
-micc: $(OBJS) micc_main.o download.o $(CALC)/libtmkin.a $(CALC)/libtmlink.a
-	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_main.o download.o $(DL_LIBS) $(CALC)/libtmkin.a -lm
+micc: $(OBJS) micc_main.o micc_out.o download.o $(CALC)/libtmkin.a $(CALC)/libtmlink.a
+	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_main.o micc_out.o download.o $(DL_LIBS) $(CALC)/libtmkin.a -lm
 
-micc-san: $(SANOBJS) micc_main.san.o download.san.o $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $(SANOBJS) micc_main.san.o download.san.o $(DL_LIBS) $(CALC)/libtmkin-san.a -lm
+micc-san: $(SANOBJS) micc_main.san.o micc_out.san.o download.san.o $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $(SANOBJS) micc_main.san.o micc_out.san.o download.san.o $(DL_LIBS) $(CALC)/libtmkin-san.a -lm
 
 micc_bench: $(OBJS) micc_bench.o $(CALC)/libtmkin.a
 	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_bench.o $(CALC)/libtmkin.a -lm
 
 micc_fuzz: $(SRCS) micc_fuzz.c $(HDRS) $(CALC)/tm_kin.c
 	$(FUZZCC) -g -O1 -std=c11 -D_GNU_SOURCE -I$(CALC) \
-	  -fsanitize=fuzzer,address,undefined -o $@ $(SRCS) micc_fuzz.c $(CALC)/tm_kin.c -lm
+	  $(FUZZSAN) -o $@ $(SRCS) micc_fuzz.c $(CALC)/tm_kin.c -lm
 
 # Both builds run every test; the status is the worse of the two.
 test: micc micc-san
@@ -71,8 +76,14 @@ bench: micc_bench micc
 
 fuzz: micc_fuzz
 	mkdir -p fuzz-corpus
-	cp -n ../tests/golden/appendix_c.mic ../tests/micc/*.mic fuzz-corpus/ 2>/dev/null || true
-	./micc_fuzz -max_total_time=$(FUZZTIME) -max_len=4096 -timeout=5 fuzz-corpus
+	cp -n ../tests/golden/appendix_c.mic ../tests/micc/neg/*.mic ../tests/micc/pos/*.mic \
+	  fuzz-corpus/ 2>/dev/null || true
+	@# a signed overflow on purpose: the fuzzer must die of it, not go on
+	@if out=$$(MICC_FUZZ_UB_PROBE=1 ./micc_fuzz -runs=0 2>&1); then \
+	  echo "$$out"; echo "micc_fuzz: undefined behaviour did not stop the fuzzer"; exit 1; \
+	else echo "micc_fuzz: undefined behaviour stops the fuzzer ($$(echo "$$out" | grep -o 'runtime error: [^(]*' | head -1))"; fi
+	UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1 \
+	  ./micc_fuzz -max_total_time=$(FUZZTIME) -max_len=4096 -timeout=5 fuzz-corpus
 
 install: micc
 	install -d $(DESTDIR)$(PREFIX)/bin

@@ -7,14 +7,34 @@
 ** and no sanitizer report": the status is 0 or 1, a clean compile has
 ** an opcode file of 126 lines, a failed one has none, and the listing
 ** always starts with the Appendix D header.
+**
+** Built with -fno-sanitize-recover=all, undefined behaviour aborts the
+** run like a crash.  MICC_FUZZ_UB_PROBE=1 commits one signed overflow at
+** start-up so that `make fuzz` can check exactly that before fuzzing.
 */
+#include <limits.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "micc.h"
 
+int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+  const char *probe = getenv("MICC_FUZZ_UB_PROBE");
+  (void)argc;
+  (void)argv;
+  if (probe != NULL) {
+    volatile int big = INT_MAX;
+    int n = atoi(probe);
+    printf("micc_fuzz: UB probe: INT_MAX + %d = %d (not reached if UB stops)\n", n, big + n);
+  }
+  return 0;
+}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -3,12 +3,13 @@
 **
 **   micc [-l LISTING] [-o OPCODES] FILE.mic
 **
-** Everything that touches the file system lives here; compiling is
-** micc_compile()'s job.  Outputs are written whole or not at all: each
-** goes to a temporary file beside its target, is flushed and synced,
-** and is renamed over the target only when complete.  The options are a
-** table for getopt_long so that later commands (micc --download PORT,
-** the CALC issue) add one row and one case.
+** Everything that touches the file system lives here and in micc_out.c;
+** compiling is micc_compile()'s job.  The outputs are checked and their
+** temporary files created before the input is compiled (micc_out.h):
+** nothing but a regular file (or a new one) is ever replaced, never the
+** input, and each output is written whole or not at all.  The options
+** are a table for getopt_long so that later commands (micc --download
+** PORT, the CALC issue) add one row and one case.
 */
 #include <errno.h>
 #include <getopt.h>
@@ -21,6 +22,7 @@
 
 #include "download.h"
 #include "micc.h"
+#include "micc_out.h"
 
 #define MAX_SOURCE (64L * 1024 * 1024)   /* refuse larger inputs */
 
@@ -47,7 +49,8 @@ static void usage(FILE *f)
     "  -h, --help          show this help\n"
     "  -V, --version       show the version\n"
     "Exit status: 0 compiled, 1 errors in the program (listing written,\n"
-    "no opcode file), 2 bad usage or a file that cannot be read or written.\n",
+    "no opcode file), 2 bad usage, a file that cannot be read or written, or\n"
+    "an output refused: not a regular file, the input, or the other output.\n",
     progname);
 }
 
@@ -165,56 +168,6 @@ fail:
   return NULL;
 }
 
-/* Write data to path atomically (temp + rename), or to stdout for "-".
-** Returns 0, or -1 after a message; the target is then untouched. */
-static int write_file(const char *path, const char *data, size_t len)
-{
-  char *tmp;
-  int fd;
-  FILE *f;
-  mode_t um;
-  if (strcmp(path, "-") == 0) {
-    if (fwrite(data, 1, len, stdout) != len || fflush(stdout) != 0) {
-      fprintf(stderr, "%s: cannot write to standard output: %s\n", progname,
-              strerror(errno));
-      return -1;
-    }
-    return 0;
-  }
-  if ((tmp = malloc(strlen(path) + 8)) == NULL) {
-    fprintf(stderr, "%s: out of memory\n", progname);
-    return -1;
-  }
-  sprintf(tmp, "%s.XXXXXX", path);
-  if ((fd = mkstemp(tmp)) < 0) {
-    fprintf(stderr, "%s: cannot create %s: %s\n", progname, path, strerror(errno));
-    free(tmp);
-    return -1;
-  }
-  um = umask(0);
-  umask(um);
-  (void)fchmod(fd, 0666 & ~um);
-  if ((f = fdopen(fd, "wb")) == NULL) {
-    close(fd);
-    goto fail;
-  }
-  if (fwrite(data, 1, len, f) != len || fflush(f) != 0 || fsync(fileno(f)) != 0) {
-    fclose(f);
-    goto fail;
-  }
-  if (fclose(f) != 0)
-    goto fail;
-  if (rename(tmp, path) != 0)
-    goto fail;
-  free(tmp);
-  return 0;
-fail:
-  fprintf(stderr, "%s: cannot write %s: %s\n", progname, path, strerror(errno));
-  unlink(tmp);
-  free(tmp);
-  return -1;
-}
-
 /* Errors in line order, as the listing shows them. */
 static void print_diags(const char *file, const micc_diags *ds)
 {
@@ -236,28 +189,42 @@ int main(int argc, char **argv)
 {
   micc_opts o;
   micc_result r;
-  char *src, *lst = NULL, *opc = NULL;
+  micc_out lo = MICC_OUT_INIT, oo = MICC_OUT_INIT;
+  struct stat in;
+  char *src = NULL, *lst = NULL, *opc = NULL;
   size_t len;
-  int st;
+  int st, compiled = 0;
   if ((st = parse_options(argc, argv, &o)) >= 0)
     return st;
-  if ((src = read_file(o.input, &len)) == NULL)
-    return MICC_EXIT_USAGE;
-  lst = o.listing ? NULL : default_name(o.input, ".lst", ".LST");
-  opc = o.opcodes ? NULL : default_name(o.input, ".opc", ".OPC");
-  if ((!o.listing && !lst) || (!o.opcodes && !opc)) {
-    fprintf(stderr, "%s: out of memory\n", progname);
-    free(src);
+  if (stat(o.input, &in) != 0) {
+    fprintf(stderr, "%s: cannot open %s: %s\n", progname, o.input, strerror(errno));
     return MICC_EXIT_USAGE;
   }
-  st = micc_compile(src, len, &r);
-  print_diags(o.input, &r.diags);
-  if (write_file(o.listing ? o.listing : lst, r.listing.p ? r.listing.p : "",
-                 r.listing.n) != 0)
-    st = MICC_EXIT_USAGE;
-  else if (r.status == MICC_EXIT_OK &&
-           write_file(o.opcodes ? o.opcodes : opc, r.opcodes.p, r.opcodes.n) != 0)
-    st = MICC_EXIT_USAGE;
+  /* default names go beside the input: only beside a regular file */
+  if ((!o.listing || !o.opcodes) && !S_ISREG(in.st_mode)) {
+    fprintf(stderr, "%s: %s is %s, not a regular file: name the outputs with -l and -o"
+            " rather than writing beside it\n", progname, o.input, micc_out_kind(in.st_mode));
+    return MICC_EXIT_USAGE;
+  }
+  lst = o.listing ? NULL : default_name(o.input, ".lst", ".LST");
+  opc = o.opcodes ? NULL : default_name(o.input, ".opc", ".OPC");
+  st = MICC_EXIT_USAGE;
+  micc_out_signals();
+  if ((!o.listing && !lst) || (!o.opcodes && !opc))
+    fprintf(stderr, "%s: out of memory\n", progname);
+  else if (micc_out_open(&lo, "listing", o.listing ? o.listing : lst, &in, NULL) == 0 &&
+           micc_out_open(&oo, "opcodes", o.opcodes ? o.opcodes : opc, &in, &lo) == 0 &&
+           (src = read_file(o.input, &len)) != NULL) {
+    st = micc_compile(src, len, &r);
+    compiled = 1;
+    print_diags(o.input, &r.diags);
+    if (micc_out_commit(&lo, r.listing.p ? r.listing.p : "", r.listing.n) != 0)
+      st = MICC_EXIT_USAGE;
+    else if (r.status == MICC_EXIT_OK && micc_out_commit(&oo, r.opcodes.p, r.opcodes.n) != 0)
+      st = MICC_EXIT_USAGE;
+  }
+  micc_out_close(&lo);
+  micc_out_close(&oo);
   if (st == MICC_EXIT_OK && o.download) {
     char err[512];
     if (micc_download(o.download, r.opcodes.p, r.opcodes.n, 1, err, sizeof err) < 0) {
@@ -274,7 +241,8 @@ int main(int argc, char **argv)
   else if (st == MICC_EXIT_OK && o.verbose)
     fprintf(stderr, "%s: %s: %zu steps; wrote %s and %s\n", progname, o.input,
             r.nsteps, o.listing ? o.listing : lst, o.opcodes ? o.opcodes : opc);
-  micc_result_free(&r);
+  if (compiled)
+    micc_result_free(&r);
   free(src);
   free(lst);
   free(opc);

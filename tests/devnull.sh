@@ -2,8 +2,8 @@
 # tests/devnull.sh SUITE: fail loudly if /dev/null is no longer a
 # character device, naming SUITE, the suite that ran last.
 #
-# A writer that replaces its output by rename (micc's listing, saveMoves,
-# the Editor's save) turns /dev/null into a regular file when pointed at
+# A writer that replaces its output by rename (as micc's listing did before it
+# refused non-regular targets) turns /dev/null into a regular file when pointed at
 # it as root; from then on every `</dev/null` reads that file.  make test
 # and .ci/run call this after each suite.  As root it also puts the device
 # back (mknod c 1 3), so the machine stays usable, but the run still fails.

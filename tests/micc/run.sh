@@ -7,7 +7,12 @@
 #    the exact stderr; the listing must carry every error and no opcode
 #    file may appear;
 # 3. positive programs pos/*.mic with their expected outputs;
-# 4. usage errors, default names, stdout, atomic writes.
+# 4. usage errors, default names, stdout, atomic writes;
+# 5. where micc writes: no device, FIFO, directory or socket replaced, never
+#    the input, never one output over the other, symbolic links written
+#    through, permissions kept, no temporary left (failures, SIGTERM, SIGHUP).
+#    No output of micc is ever pointed at /dev: devices are stood in for
+#    by FIFOs, directories and device nodes made in the test's own folder.
 # The last line is "N passed, N failed"; the exit status is 1 on failure.
 
 MICC=$1
@@ -126,6 +131,221 @@ check "atomic: unwritable target -> 2" [ $? -eq 2 ]
 check "atomic: no temporary left" [ -z "$(ls "$T/u" | grep 'dir\.opc\.')" ]
 "$MICC" -o "$T/nodir/x.opc" -l "$T/nodir/x.lst" "$GOLD/appendix_c.mic" 2>/dev/null
 check "atomic: missing directory -> 2" [ $? -eq 2 ]
+
+# --- 5. where micc writes --------------------------------------------------
+W=$T/w
+mkdir "$W"
+# a bounded run: a micc that opened a FIFO for writing would block forever
+tmo() { if command -v timeout >/dev/null 2>&1; then timeout 20 "$@"; else "$@"; fi; }
+# no temporary (TARGET.XXXXXX) in directory $1
+no_temps() { ! ls -A "$1" | grep -Eq '\.(lst|opc|LST|OPC|mic|out)\.[A-Za-z0-9]{6}$'; }
+# the permission bits of $1 as ls shows them, e.g. -rw-r-----
+perms() { ls -ld "$1" | cut -c1-10; }
+empty_dir() { [ -d "$1" ] && [ -z "$(ls -A "$1")" ]; }
+absent() { for f; do { [ ! -e "$f" ] && [ ! -L "$f" ]; } || return 1; done; }
+dangling() { [ -L "$1" ] && [ ! -e "$1" ]; }
+
+# a FIFO is refused without being opened, and stays a FIFO
+mkfifo "$W/fifo.lst"
+tmo "$MICC" -l "$W/fifo.lst" -o "$W/f.opc" "$GOLD/appendix_c.mic" 2>"$W/err"
+rc=$?
+check "where: FIFO listing -> 2 (not $rc)" [ $rc -eq 2 ]
+check "where: FIFO listing still a FIFO" [ -p "$W/fifo.lst" ]
+check "where: FIFO listing named in the message" grep -q "listing to $W/fifo.lst: a FIFO, not a regular file" "$W/err"
+check "where: FIFO listing refused before anything is written" [ ! -e "$W/f.opc" ]
+tmo "$MICC" -l "$W/f.lst" -o "$W/fifo.lst" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: FIFO opcodes -> 2" [ $? -eq 2 ]
+check "where: FIFO opcodes still a FIFO" [ -p "$W/fifo.lst" ]
+# a directory, as either output: refused before the other one is written
+mkdir "$W/dir.opc"
+"$MICC" -l "$W/d.lst" -o "$W/dir.opc" "$GOLD/appendix_c.mic" 2>"$W/err"
+check "where: directory opcodes -> 2" [ $? -eq 2 ]
+check "where: directory named in the message" grep -q "opcodes to $W/dir.opc: a directory, not a regular file" "$W/err"
+check "where: directory still an empty directory" empty_dir "$W/dir.opc"
+check "where: nothing written when an output is refused" [ ! -e "$W/d.lst" ]
+"$MICC" -l "$W/dir.opc" -o "$W/d.opc" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: directory listing -> 2" [ $? -eq 2 ]
+"$MICC" -l "$W/" -o "$W/d.opc" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: a name ending in / -> 2" [ $? -eq 2 ]
+# a character device, as a node made here (never /dev itself), if root may
+if mknod "$W/null" c 1 3 2>/dev/null; then
+  "$MICC" -l "$W/null" -o "$W/n.opc" "$GOLD/appendix_c.mic" 2>"$W/err"
+  check "where: character device -> 2" [ $? -eq 2 ]
+  check "where: character device still one" [ -c "$W/null" ]
+  check "where: character device named" grep -q "$W/null: a character device, not a regular file" "$W/err"
+  rm -f "$W/null"
+fi
+# a socket, if python3 can make one
+if command -v python3 >/dev/null 2>&1 &&
+   python3 -c 'import socket, sys; socket.socket(socket.AF_UNIX).bind(sys.argv[1])' "$W/sock.opc" 2>/dev/null; then
+  "$MICC" -l "$W/s.lst" -o "$W/sock.opc" "$GOLD/appendix_c.mic" 2>"$W/err"
+  check "where: socket -> 2" [ $? -eq 2 ]
+  check "where: socket still one" [ -S "$W/sock.opc" ]
+  check "where: socket named" grep -q "sock.opc: a socket, not a regular file" "$W/err"
+fi
+# input with default names beside a FIFO or a directory: refused, unopened
+mkfifo "$W/in.mic"
+tmo "$MICC" "$W/in.mic" 2>"$W/err"
+rc=$?
+check "where: FIFO input with default names -> 2 (not $rc)" [ $rc -eq 2 ]
+check "where: FIFO input: no in.lst, in.opc beside it" absent "$W/in.lst" "$W/in.opc"
+check "where: FIFO input named" grep -q "$W/in.mic is a FIFO, not a regular file" "$W/err"
+mkdir "$W/dir.mic"
+"$MICC" "$W/dir.mic" 2>"$W/err"
+check "where: directory input with default names -> 2" [ $? -eq 2 ]
+check "where: directory input: no dir.lst beside it" [ ! -e "$W/dir.lst" ]
+# the input is never an output: same name, symbolic link, hard link
+cp "$GOLD/appendix_c.mic" "$W/p.mic"
+"$MICC" -l "$W/p.mic" "$W/p.mic" 2>"$W/err"
+rc=$?
+check "where: -l p.mic p.mic -> 2 (not $rc)" [ $rc -eq 2 ]
+check "where: -l p.mic p.mic leaves the program intact" cmp -s "$GOLD/appendix_c.mic" "$W/p.mic"
+check "where: -l p.mic p.mic names the file" grep -q "listing to $W/p.mic: it is the input file" "$W/err"
+cp "$GOLD/appendix_c.mic" "$W/p.mic"
+(cd "$W" && "$MICC" -o p.mic -l x.lst p.mic 2>/dev/null)
+check "where: -o p.mic p.mic -> 2" [ $? -eq 2 ]
+check "where: -o p.mic p.mic leaves the program intact" cmp -s "$GOLD/appendix_c.mic" "$W/p.mic"
+cp "$GOLD/appendix_c.mic" "$W/p.mic"
+ln -s p.mic "$W/sym.lst"
+"$MICC" -l "$W/sym.lst" "$W/p.mic" 2>/dev/null
+check "where: listing = input through a symbolic link -> 2" [ $? -eq 2 ]
+check "where: ... program intact" cmp -s "$GOLD/appendix_c.mic" "$W/p.mic"
+check "where: ... link intact" [ -L "$W/sym.lst" ]
+cp "$GOLD/appendix_c.mic" "$W/p.mic"
+ln "$W/p.mic" "$W/hard.opc"
+"$MICC" -l "$W/h.lst" -o "$W/hard.opc" "$W/p.mic" 2>/dev/null
+check "where: opcodes = input through a hard link -> 2" [ $? -eq 2 ]
+check "where: ... program intact" cmp -s "$GOLD/appendix_c.mic" "$W/p.mic"
+# the listing and the opcodes are never one file
+"$MICC" -l "$W/same.out" -o "$W/same.out" "$GOLD/appendix_c.mic" 2>"$W/err"
+check "where: -l X -o X (new X) -> 2" [ $? -eq 2 ]
+check "where: -l X -o X: nothing written" [ ! -e "$W/same.out" ]
+check "where: -l X -o X named" grep -q "opcodes to $W/same.out: it is the same file as the listing" "$W/err"
+echo old > "$W/one.lst"
+ln -s one.lst "$W/two.lst"
+"$MICC" -l "$W/one.lst" -o "$W/two.lst" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: listing and opcodes one file through a link -> 2" [ $? -eq 2 ]
+check "where: ... file untouched" [ "$(cat "$W/one.lst")" = old ]
+"$MICC" -l - -o - "$GOLD/appendix_c.mic" >"$W/both.out" 2>/dev/null
+check "where: -l - -o - (both on stdout) -> 0" [ $? -eq 0 ]
+check "where: -l - writes the listing to stdout" [ "$(head -1 "$W/both.out")" = "Line Addr Source" ]
+# a symbolic link is written through: the link stays, its file is replaced
+mkdir "$W/real"
+echo old > "$W/real/moves.lst"
+chmod 640 "$W/real/moves.lst"
+ln -s real/moves.lst "$W/link.lst"
+"$MICC" -l "$W/link.lst" -o "$W/link.opc" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: listing through a link -> 0" [ $? -eq 0 ]
+check "where: the link is still a link" [ -L "$W/link.lst" ]
+check "where: the linked file holds the listing" cmp -s "$GOLD/appendix_d.lst" "$W/real/moves.lst"
+check "where: the linked file keeps its mode (0640)" [ "$(perms "$W/real/moves.lst")" = "-rw-r-----" ]
+check "where: no temporary beside the link" no_temps "$W"
+check "where: no temporary beside the linked file" no_temps "$W/real"
+ln -s missing.lst "$W/dangling.lst"
+"$MICC" -l "$W/dangling.lst" -o "$W/dang.opc" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: a link to a missing file -> 2" [ $? -eq 2 ]
+check "where: ... stays a dangling link" dangling "$W/dangling.lst"
+check "where: ... nothing created through it" absent "$W/missing.lst"
+# permissions: an existing file keeps its bits, a new one follows umask
+echo old > "$W/keep.opc"
+chmod 640 "$W/keep.opc"
+"$MICC" -l "$W/keep.lst" -o "$W/keep.opc" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: existing opcode file replaced" cmp -s "$GOLD/appendix_e.opc" "$W/keep.opc"
+check "where: existing opcode file keeps 0640 (not $(perms "$W/keep.opc"))" [ "$(perms "$W/keep.opc")" = "-rw-r-----" ]
+(umask 027 && "$MICC" -l "$W/new.lst" -o "$W/new.opc" "$GOLD/appendix_c.mic" 2>/dev/null)
+check "where: a new file follows the umask (027 -> 0640)" [ "$(perms "$W/new.lst")" = "-rw-r-----" ]
+# no temporary after a failed run
+mkdir "$W/e"
+cp "$HERE/neg/out_of_reach.mic" "$W/e/bad.mic"
+"$MICC" "$W/e/bad.mic" 2>/dev/null
+check "where: program errors -> 1" [ $? -eq 1 ]
+check "where: program errors: listing, no opcodes, no temporary" \
+  [ "$(ls -A "$W/e" | tr '\n' ' ')" = "bad.lst bad.mic " ]
+mkdir "$W/e2"
+mkfifo "$W/e2/x.opc"
+tmo "$MICC" -l "$W/e2/x.lst" -o "$W/e2/x.opc" "$GOLD/appendix_c.mic" 2>/dev/null
+check "where: refused opcodes: the listing's temporary removed too" \
+  [ "$(ls -A "$W/e2" | tr '\n' ' ')" = "x.opc " ]
+# an unwritable directory: refused, nothing left (as root, checked as nobody)
+mkdir "$W/ro" "$W/rw"
+cp "$GOLD/appendix_c.mic" "$W/ro/p.mic"
+chmod 555 "$W/ro"
+chmod 777 "$W/rw"
+as_user=
+if [ "$(id -u)" != 0 ]; then as_user=" "
+elif command -v setpriv >/dev/null 2>&1 &&
+     setpriv --reuid=65534 --regid=65534 --clear-groups true 2>/dev/null; then
+  chmod 711 "$T" "$W"
+  as_user="setpriv --reuid=65534 --regid=65534 --clear-groups"
+fi
+if [ -n "$as_user" ] && $as_user test -x "$MICC" && $as_user test -r "$W/ro/p.mic"; then
+  $as_user "$MICC" -l "$W/rw/ro.lst" -o "$W/ro/p.opc" "$W/ro/p.mic" 2>"$W/err"
+  rc=$?
+  check "where: unwritable directory -> 2 (not $rc)" [ $rc -eq 2 ]
+  check "where: unwritable directory named" grep -q "opcodes to $W/ro/p.opc: cannot create a temporary file" "$W/err"
+  check "where: unwritable directory: nothing left there" [ "$(ls -A "$W/ro")" = p.mic ]
+  check "where: unwritable directory: no listing either, no temporary" [ -z "$(ls -A "$W/rw")" ]
+else
+  echo "where: unwritable directory not checked (cannot run micc as another user)"
+fi
+chmod 700 "$T" "$W"
+chmod 755 "$W/ro"
+# a killed compile leaves no temporary and the old files as they were.
+# 500,000 point definitions take over a second to compile; the signal is
+# sent once a temporary exists (the compile is then under way).  A run that
+# finished first is not a pass for the signal, only for the output.
+mkdir "$W/k"
+awk 'BEGIN { print "move (5, 0, 0, -90, 0, 0)"
+  for (i = 0; i < 500000; i++) print "point p" i " = (5, 0, 0, -90, 0, 0)" }' > "$W/k/big.mic"
+for sig in TERM HUP; do
+  echo old > "$W/k/big.lst"
+  rm -f "$W/k/big.opc"
+  "$MICC" -l "$W/k/big.lst" -o "$W/k/big.opc" "$W/k/big.mic" 2>/dev/null &
+  pid=$!
+  i=0
+  while [ $i -lt 2000 ] && ! ls -A "$W/k" | grep -q '^big\.lst\.'; do
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.01
+    i=$((i + 1))
+  done
+  kill -$sig $pid 2>/dev/null
+  { wait $pid; } 2>/dev/null   # without the shell's "Terminated"
+  rc=$?
+  case $sig in TERM) want=143 ;; HUP) want=129 ;; esac
+  if [ $rc -eq $want ]; then
+    echo "kill $sig: interrupted mid-compile (exit $rc)"
+    check "kill $sig: no temporary left" no_temps "$W/k"
+    check "kill $sig: the old listing kept" [ "$(cat "$W/k/big.lst")" = old ]
+    check "kill $sig: no opcode file" [ ! -e "$W/k/big.opc" ]
+  elif [ $rc -eq 0 ]; then
+    echo "kill $sig: the compile finished before the signal; checking its output only"
+    check "kill $sig: no temporary left" no_temps "$W/k"
+    check "kill $sig: complete listing" [ "$(wc -l < "$W/k/big.lst")" -eq 500002 ]
+    check "kill $sig: complete opcode file" [ "$(wc -l < "$W/k/big.opc")" -eq 126 ]
+  else
+    bad "kill $sig: exit status $rc, want $want (killed) or 0 (finished first)"
+  fi
+done
+# SIGINT: a background job of sh ignores it, so timeout sends it to a
+# foreground micc after half a second (the compile takes over a second)
+if timeout --preserve-status -s INT 5 true 2>/dev/null; then
+  echo old > "$W/k/big.lst"
+  rm -f "$W/k/big.opc"
+  timeout --preserve-status -s INT 0.5 "$MICC" -l "$W/k/big.lst" -o "$W/k/big.opc" "$W/k/big.mic" 2>/dev/null
+  rc=$?
+  if [ $rc -eq 130 ]; then
+    echo "kill INT: interrupted mid-compile (exit $rc)"
+    check "kill INT: no temporary left" no_temps "$W/k"
+    check "kill INT: the old listing kept" [ "$(cat "$W/k/big.lst")" = old ]
+  elif [ $rc -eq 0 ]; then
+    echo "kill INT: the compile finished before the signal (or SIGINT is ignored here); checking its output only"
+    check "kill INT: no temporary left" no_temps "$W/k"
+    check "kill INT: complete listing" [ "$(wc -l < "$W/k/big.lst")" -eq 500002 ]
+  else
+    bad "kill INT: exit status $rc, want 130 (interrupted) or 0 (finished first)"
+  fi
+fi
+rm -rf "$W/k"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
