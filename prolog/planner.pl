@@ -152,19 +152,36 @@ attr(O, K, V) :-
     ;   world_object_attrs(W, O, As), member(K-V, As)
     ).
 
+%!  set_attr(+Object, +Key, +Value) is semidet.
+%
+%   A task like the others: an unknown part, a key that is not an atom or
+%   a value that is not an atom or a finite number is refused with one
+%   line.  A string value is kept as the atom of its text ("dark red" and
+%   'dark red' are the same value, spaces and all).
 set_attr(O, K, V) :-
-    must_be(atom, O), must_be(atom, K),
-    must_exist(O),
-    cw(W0), world_update_object(W0, O, put_attr(K, V), W), set_world(W).
+    user_task(set_attr(O,K,V),
+              ( object_arg(O), attr_key_arg(K), attr_value_arg(V, V1),
+                cw(W0), world_update_object(W0, O, put_attr(K, V1), W), set_world(W) )).
 
 clear_attr(O, K) :-
-    cw(W0), world_update_object(W0, O, del_attr(K), W), set_world(W).
+    user_task(clear_attr(O,K),
+              ( object_arg(O), attr_key_arg(K),
+                cw(W0), world_update_object(W0, O, del_attr(K), W), set_world(W) )).
+
+attr_key_arg(K) :-
+    (   atom(K), K \== '' -> true ; fail_task("~q is not an attribute name", [K]) ).
+
+attr_value_arg(V0, V) :-
+    (   string(V0) -> atom_string(V, V0) ; V = V0 ),
+    (   world_attr_value_problem(V, Why) -> fail_task("~w", [Why]) ; true ).
 
 put_attr(K, V, obj(N,L,O,F,As0), obj(N,L,O,F,As)) :-
     (   selectchk(K-_, As0, As1) -> true ; As1 = As0 ),
     append(As1, [K-V], As).
 del_attr(K, obj(N,L,O,F,As0), obj(N,L,O,F,As)) :-
-    exclude([K1-_]>>(K1 == K), As0, As).
+    exclude(key_is(K), As0, As).
+
+key_is(K, K1-_) :- K1 == K.
 
 %!  last_failure(-Reason) is semidet.  Why the last user task failed;
 %   fails when it succeeded.
@@ -243,8 +260,9 @@ step(fasten(A, B))      :- fasten_(A, B).
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
 object_arg(O) :-
-    (   atom(O) -> must_exist(O)
-    ;   fail_task("~q is not an object name", [O])
+    (   \+ atom(O) -> fail_task("~q is not an object name", [O])
+    ;   world_name_problem(O, Why) -> fail_task("~w", [Why])
+    ;   must_exist(O)
     ).
 
 must_exist(O) :-
@@ -252,10 +270,18 @@ must_exist(O) :-
     ;   fail_task("there is no object ~w in the world", [O])
     ).
 
+%   A location is three finite numbers; one far outside the work space
+%   (beyond 1000 in) is refused here, with the range check's words, so no
+%   task computes with a 1e308.
 location_arg(L0, L) :-
-    (   is_list(L0), length(L0, 3), maplist(number, L0)
-    ->  L = L0
-    ;   fail_task("~w is not a location [X,Y,Z]", [L0])
+    (   \+ ( is_list(L0), length(L0, 3), maplist(number, L0) )
+    ->  fail_task("~w is not a location [X,Y,Z]", [L0])
+    ;   \+ maplist(finite_number, L0)
+    ->  fail_task("~w is not a location [X,Y,Z]: its coordinates must be finite numbers", [L0])
+    ;   L0 = [X,Y,Z], member(V, L0), abs(V) > 1000
+    ->  world_point_problem(p(X,Y,Z,-90,0,0), Why),
+        fail_task("~w is out of range: ~w", [L0, Why])
+    ;   L = L0
     ).
 
 distinct(A, B) :-
@@ -297,20 +323,10 @@ point_problem(Pt, Why) :-
     ;   robot_loaded, robot:robot_check(Pt, rejected(Why0)) -> Why = Why0
     ).
 
-simple_problem(p(X,Y,Z,P,R,G), Why) :-
-    Rr is sqrt(X*X + Y*Y),
-    Pr is P*pi/180,
-    R0 is Rr - 3.8*cos(Pr), Z0 is Z - 3.8*sin(Pr) - 7.625,
-    D is sqrt(R0*R0 + Z0*Z0),
-    (   Z < -1.0e-6             -> Why = 'below the table'
-    ;   G < -1.0e-6             -> Why = 'beyond the gripper range (0 to 3 in)'
-    ;   G > 3 + 1.0e-6          -> Why = 'beyond the gripper range (0 to 3 in)'
-    ;   abs(R) > 360 + 1.0e-6   -> Why = 'beyond the roll range (+-360 degrees)'
-    ;   abs(P) > 90 + 1.0e-6    -> Why = 'beyond the pitch range (+-90 degrees)'
-    ;   Rr < 2.25               -> Why = 'too close to the body'
-    ;   X < -1.0e-6             -> Why = 'beyond the base range (+-90 degrees)'
-    ;   D > 14 + 1.0e-9         -> Why = 'beyond reach'
-    ).
+%   world.pl's world_point_problem/2: the same check world files use for
+%   the arm, total on any number.
+simple_problem(Pt, Why) :-
+    world_point_problem(Pt, Why).
 
 robot_loaded :-
     (   robot_state(S) -> S == loaded
@@ -353,14 +369,33 @@ outcome(ok, Kind, From, To) :-
     motion_notify(E).
 outcome(rejected(Why), _, _, p(X,Y,Z,_,_,_)) :-
     fail_task("CALC refused to move to ~w: ~w", [[X,Y,Z], Why]).
-outcome(stopped(Actual), _, From, p(X,Y,Z,_,_,_)) :-
+outcome(stopped(Actual), _, From, p(X,Y,Z,_,_,_)) :-     % no reason given: the STOP key
     arrive(move, Actual),
     held(H),
     motion_notify(moved(From, Actual, H)),
     Actual = p(AX,AY,AZ,_,_,_),
     fail_task("the arm stopped at ~w before reaching ~w (STOP key)", [[AX,AY,AZ], [X,Y,Z]]).
+outcome(stopped(Actual, fault(_, Moved, Why)), _, From, p(X,Y,Z,_,_,_)) :-
+    %   robot.pl: the registers were read back, Actual is where the arm
+    %   is; Moved says how far it got, Why names the fault.
+    arrive(move, Actual),
+    held(H),
+    (   memberchk(Moved, [none, off]) -> true ; motion_notify(moved(From, Actual, H)) ),
+    Actual = p(AX,AY,AZ,_,_,_),
+    (   Moved == none
+    ->  fail_task("the arm did not move from ~w toward ~w: ~w", [[AX,AY,AZ], [X,Y,Z], Why])
+    ;   Moved == all
+    ->  fail_task("the arm reached ~w, but the move was not confirmed: ~w", [[X,Y,Z], Why])
+    ;   Moved == off
+    ->  fail_task("the arm's registers left the path of the move to ~w and now put it at ~w: ~w",
+                  [[X,Y,Z], [AX,AY,AZ], Why])
+    ;   fail_task("the arm stopped at ~w before reaching ~w: ~w", [[AX,AY,AZ], [X,Y,Z], Why])
+    ).
 outcome(interrupted, _, p(FX,FY,FZ,_,_,_), p(X,Y,Z,_,_,_)) :-
     fail_task("stopped by Ctrl-C at ~w, before the move to ~w", [[FX,FY,FZ], [X,Y,Z]]).
+outcome(lost(fault(_, _, Why)), _, _, _) :- !,
+    cw(W0), world_set_arm_unknown(W0, W), set_world(W),
+    fail_task("lost contact with the arm: ~w; nothing moves until connected(yes)", [Why]).
 outcome(lost(Why), _, _, _) :-
     cw(W0), world_set_arm_unknown(W0, W), set_world(W),
     fail_task("lost contact with the arm (~w); its position is unknown until connected(yes)", [Why]).
@@ -623,7 +658,7 @@ clear_top_of(O, Keep) :-
 
 clear_top_of(O, Keep, N) :-
     cw(W), world_on_top_of(W, O, Tops0),
-    held(H), exclude([T]>>(T == H ; T == Keep), Tops0, Tops),
+    held(H), exclude(is_either(H, Keep), Tops0, Tops),
     (   Tops = [T|_]
     ->  say("  ~w has ~w on top of it.", [O, T]),
         format(atom(Q), "  Want to clear the top of ~w (y or n)?", [O]),
@@ -641,6 +676,8 @@ clear_top_of(O, Keep, N) :-
         )
     ;   true
     ).
+
+is_either(A, B, T) :- ( T == A ; T == B ), !.
 
 %   The collide stack, unless putting T there "would not help" (§3.2.4):
 %   when the collide stack stands on the object being cleared (Appendix
@@ -989,7 +1026,13 @@ moveArm(L0) :-
 
 rotateGripper(D) :-
     user_task(rotateGripper(D),
-              ( number(D) -> rotate_(D) ; fail_task("~q is not a number of degrees", [D]) )).
+              (   \+ number(D) -> fail_task("~q is not a number of degrees", [D])
+              ;   \+ finite_number(D) -> fail_task("~w is not a number of degrees: it must be finite", [D])
+              ;   abs(D) > 720
+              ->  arm_point(p(X,Y,Z,_,_,_)),
+                  fail_task("~w is out of range: beyond the roll range (+-360 degrees)", [[X,Y,Z]])
+              ;   rotate_(D)
+              )).
 
 grip :- user_task(grip, grip_).
 unGrip :- user_task(unGrip, ( unGrip_ )).
@@ -1019,12 +1062,18 @@ remove(O) :-
 %   Asks for the new object's location and features.
 insert(O) :-
     user_task(insert(O),
-              ( atom(O)
-              ->  read_answer("  Location of ~w [X,Y,Z]? ", [O], L),
-                  read_answer("  Features of ~w [L,W,H]? ", [O], F),
-                  insert_(O, L, F)
-              ;   fail_task("~q is not an object name", [O])
-              )).
+              ( new_name_arg(O),
+                read_answer("  Location of ~w [X,Y,Z]? ", [O], L),
+                read_answer("  Features of ~w [L,W,H]? ", [O], F),
+                insert_(O, L, F) )).
+
+%   A name for a new part (world_name_problem/2), not yet in the world.
+new_name_arg(O) :-
+    (   \+ atom(O) -> fail_task("~q is not an object name", [O])
+    ;   world_name_problem(O, Why) -> fail_task("~w", [Why])
+    ;   cw(W0), world_object(W0, O, _, _, _) -> fail_task("~w is already in the world", [O])
+    ;   true
+    ).
 
 read_answer(F, As, T) :-
     format(F, As), flush_output,
@@ -1038,13 +1087,18 @@ insert(O, L, F) :-
     user_task(insert(O,L,F), insert_(O, L, F)).
 
 insert_(O, L0, F) :-
-    (   atom(O) -> true ; fail_task("~q is not an object name", [O]) ),
-    (   cw(W0), world_object(W0, O, _, _, _) -> fail_task("~w is already in the world", [O]) ; true ),
-    location_arg(L0, L),
+    new_name_arg(O),
+    (   \+ ( is_list(L0), length(L0, 3), maplist(number, L0) )
+    ->  fail_task("~w is not a location [X,Y,Z]", [L0])
+    ;   world_loc_problem(L0, WhyL)
+    ->  fail_task("~w cannot be inserted: ~w", [O, WhyL])
+    ;   L = L0
+    ),
     (   is_list(F), length(F, 3), maplist([V]>>(number(V), V > 0), F)
     ->  true
-    ;   fail_task("~q are not features [L,W,H] (positive numbers)", [F])
+    ;   fail_task("~w are not features [L,W,H] (positive numbers)", [F])
     ),
+    (   world_feat_problem(F, WhyF) -> fail_task("~w", [WhyF]) ; true ),
     F = [_,Wd,_], G is min(Wd, 3),
     Ori = [-90,0,G],
     box_at(F, Ori, L, Box),
@@ -1075,10 +1129,28 @@ saveMoves(no) :- !,
 saveMoves(yes) :- !,
     saveMoves('MOVES.MIC').
 saveMoves(File) :-
-    must_be(atom, File),
+    setting_command(save_moves_(File)).
+
+%   A path that cannot be a MOVES.MIC (no such directory, a directory, a
+%   device or FIFO, no permission) is refused here, once, before logging
+%   starts (miclog.pl).
+save_moves_(File) :-
+    (   atom(File), File \== '' -> true
+    ;   fail_task("~q is not a file name: use saveMoves(yes), saveMoves(no) or saveMoves(File)", [File])
+    ),
+    (   miclog_problem(File, Why) -> fail_task("cannot save moves to ~w: ~w", [File, Why]) ; true ),
     format("Command output *ENABLED*.~n"),
-    (   arm_point(P) -> true ; P = p(5,0,0,-90,0,0) ),
+    (   cw(W), world_arm(W, [X,Y,Z], [Pi,R,G]) -> P = p(X,Y,Z,Pi,R,G) ; P = p(5,0,0,-90,0,0) ),
     miclog_start(File, P).
+
+%!  setting_command(:Body) is semidet.
+%
+%   For commands that are not tasks (no task_started event, so they do
+%   not name a MOVES.MIC's task): a refusal is reported as a task's is,
+%   one "Task failed:" line and last_failure/1.
+setting_command(Body) :-
+    retractall(last_failure_(_)),
+    catch(once(Body), planner_failure(R, U), ( report_failure(R, U), fail )).
 
 autoAnswer(M) :-
     must_be(oneof([yes,no,ask]), M),
@@ -1129,24 +1201,83 @@ help :- console_help.
 %!  initialize is det.
 %
 %   The built-in cell of Appendix A, announced as at start-up.
+%   While connected(yes) the arm is where it really is: the built-in
+%   cell's parts come in, the arm's pose and grip stay (see
+%   initialize/1); refused while the gripper holds a part.
 initialize :-
-    world_initial(W), set_world(W),
-    retractall(motionCommand(_,_,_)),
-    announce.
+    (   setting_value(connected, yes)
+    ->  setting_command(( world_initial(W0), keep_real_arm(W0, builtin, W) )),
+        set_world(W), retractall(motionCommand(_,_,_)),
+        console_banner, arm_kept_note(W, none), world, nl,
+        format("Type help. for help.~n")
+    ;   world_initial(W), set_world(W),
+        retractall(motionCommand(_,_,_)),
+        announce
+    ).
 
 %!  initialize(+File) is semidet.
 %
 %   Loads a world file (worldfile.pl); a bad file is refused with its
 %   file and line, and the current world stays.
+%
+%   While connected(yes) the arm is where it really is, so the file's parts
+%   come in but the arm keeps its real pose and grip (the model's, which
+%   follows the arm after every motion; the file's arm/2, if any, is
+%   ignored and the planner says so).  What the gripper holds is real too:
+%   the file must say holding(Part) with Part at the arm's point when the
+%   gripper holds a part, and holding(nothing) when it holds none.
+%   Offline the file describes the whole cell, arm and gripper included.
 initialize(File) :-
-    user_task(initialize(File),
-              (   worldfile_load(File, W)
-              ->  set_world(W),
-                  retractall(motionCommand(_,_,_)),
-                  say("World loaded from ~w.", [File]), say("", []),
-                  world
-              ;   fail_task("the world file ~w was refused; the world is unchanged", [File])
-              )).
+    user_task(initialize(File), initialize_(File)).
+
+initialize_(File) :-
+    (   setting_value(connected, yes)
+    ->  cw(W0), W0 = w(_, Arm, _), Opts = [arm(Arm), file_arm(FileArm)]
+    ;   Opts = [file_arm(FileArm)]
+    ),
+    (   worldfile_load(File, Opts, W1)
+    ->  true
+    ;   fail_task("the world file ~w was refused; the world is unchanged", [File])
+    ),
+    (   setting_value(connected, yes)
+    ->  catch(keep_real_arm(W1, file(File), W), planner_failure(R, _),
+              fail_task("the world file ~w was refused: ~w; the world is unchanged", [File, R]))
+    ;   W = W1
+    ),
+    set_world(W),
+    retractall(motionCommand(_,_,_)),
+    say("World loaded from ~w.", [File]),
+    (   setting_value(connected, yes) -> arm_kept_note(W, FileArm) ; true ),
+    say("", []),
+    world.
+
+%!  keep_real_arm(+WNew, +Source, -W) is det.
+%
+%   WNew's parts with the current (real) arm and gripper.  The gripper's
+%   contents must agree: a held part stays held only if WNew holds a part
+%   at the arm's point; an empty gripper cannot come to hold one.
+keep_real_arm(w(Os, _, HNew), Source, w(Os, Arm, HNew)) :-
+    cw(w(_, Arm, H0)),
+    (   H0 \== nothing, HNew == nothing
+    ->  (   Source == builtin
+        ->  fail_task("the gripper holds ~w and the arm is connected: put it down (unGrip or placeAt) before initialize", [H0])
+        ;   fail_task("the gripper holds ~w and the arm is connected, but the file says holding(nothing): put ~w down first, or give the file a holding/1 with the part at the arm's point", [H0, H0])
+        )
+    ;   H0 == nothing, HNew \== nothing
+    ->  fail_task("the file says holding(~w), but the connected gripper holds nothing", [HNew])
+    ;   true
+    ).
+
+%   The note initialize prints while connected.
+arm_kept_note(W, FileArm) :-
+    (   world_arm(W, L, _)
+    ->  display_arg(L, LT), format(atom(Where), "where it is, at ~w", [LT])
+    ;   Where = 'where it is (unknown until connected(yes))'
+    ),
+    (   FileArm = at(Line)
+    ->  say("The arm is connected and stays ~w; the file's arm/2 (line ~w) was ignored.", [Where, Line])
+    ;   say("The arm is connected and stays ~w.", [Where])
+    ).
 
 announce :-
     console_banner,

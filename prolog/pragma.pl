@@ -135,9 +135,26 @@ start_world(W) :-
 discourse(D) :- ( discourse_(D0) -> D = D0 ; empty_discourse(D) ).
 set_discourse(D) :- retractall(discourse_(_)), assertz(discourse_(D)).
 
+%!  reset_world(-W) is semidet.
+%
+%   The world "reset the world" makes: the start world's parts.  Offline
+%   its arm too; with the arm connected the arm stays where it really is,
+%   and a part in the gripper stops the reset (it is really there).
+reset_world(W) :-
+    start_world(W0),
+    (   planner:setting(connected, yes)
+    ->  current_world(w(_, Arm, Held)),
+        (   Held == nothing -> true
+        ;   format("The gripper is holding ~w; put it down before I reset the world.~n", [Held]),
+            fail
+        ),
+        W0 = w(Os, _, _), W = w(Os, Arm, nothing)
+    ;   W = W0
+    ).
+
 %!  pragma_reset is det.  The start world again, and "it" forgotten.
 pragma_reset :-
-    start_world(W), set_world(W),
+    ( reset_world(W) -> set_world(W) ; true ),
     retractall(planner:motionCommand(_,_,_)),
     pragma_reset_discourse.
 
@@ -1019,8 +1036,11 @@ run_pragma_goal(english_help(prolog)) :- !, planner:help.
 run_pragma_goal(english_help(_)) :- !, forall(english_help_line(L), format("~w~n", [L])).
 run_pragma_goal(show_world) :- !, current_world(W), show_world(W).
 run_pragma_goal(reset_world) :- !,
-    start_world(W), set_world(W), retractall(planner:motionCommand(_,_,_)),
-    format("The world is back as it was at the start.~n").
+    reset_world(W), set_world(W), retractall(planner:motionCommand(_,_,_)),
+    (   planner:setting(connected, yes)
+    ->  format("The parts are back as they were at the start; the arm stays where it is.~n")
+    ;   format("The world is back as it was at the start.~n")
+    ).
 
 english_help_line('Say what the arm should do, or ask about the parts.  For example:').
 english_help_line('  put the red cube on the blue block      pick up part2 and put it at 2 5 0').
@@ -1309,7 +1329,7 @@ rehearse_each(Gs, K) :-
 
 %   Only the world changes in rehearsal: settings, files and the robot
 %   link are left alone (their goals cannot fail on the world).
-rehearse_goal(G) :- pragma_goal(G), !, ( G == reset_world -> start_world(W), set_world(W) ; true ).
+rehearse_goal(G) :- pragma_goal(G), !, ( G == reset_world -> with_output_to(string(_), reset_world(W)), set_world(W) ; true ).
 rehearse_goal(G) :- no_rehearsal(G), !.
 rehearse_goal(G) :- with_output_to(string(_), planner:G).
 

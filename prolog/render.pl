@@ -23,6 +23,18 @@
 %   Rounds away floating-point noise (1e-6), then prints an integral value
 %   as an integer and any other in Prolog's shortest float syntax.
 num_text(N, Text) :-
+    (   integer(N) -> atom_number(Text, N)
+    ;   \+ N =:= N -> Text = nan
+    ;   N > 1.7976931348623157e308 -> Text = inf
+    ;   N < -1.7976931348623157e308 -> Text = '-inf'
+    ;   abs(N) > 1.0e15 -> format(atom(Text), "~w", [N])
+    ;   num_text_(N, Text)
+    ).
+
+%   Beyond 1e15 there is no fraction left to round; infinities print as
+%   SWI-Prolog writes them (inf, -inf), NaN as nan: a report never fails
+%   on a number.
+num_text_(N, Text) :-
     R is round(N * 1000000) / 1000000,
     (   R =:= truncate(R)
     ->  I is truncate(R), atom_number(Text, I)
@@ -47,8 +59,10 @@ display_arg(T, D) :-
 
 %!  fixed2(+N, -Text) is det.  Two decimals, never "-0.00".
 fixed2(N, Text) :-
-    (   abs(N) < 0.005 -> M = 0.0 ; M = N ),
-    format(atom(Text), "~2f", [M]).
+    (   float(N), ( \+ N =:= N ; abs(N) > 1.0e300 ) -> num_text(N, Text)
+    ;   (   abs(N) < 0.005 -> M = 0.0 ; M = N ),
+        format(atom(Text), "~2f", [M])
+    ).
 
 %!  goal_header_text(+Goal, -Text) is det.
 %
@@ -84,13 +98,18 @@ capitalise(A, T) :-
 
 %!  goal_text(+Goal, -Text) is det.
 %
-%   A subtask as a user would type it, numbers as the thesis prints them.
+%   A subtask as a user would type it, numbers as the thesis prints them,
+%   a name that needs quotes in Prolog quoted ('My Part').
 goal_text(G, T) :-
     (   compound(G)
     ->  compound_name_arguments(G, N, As),
-        maplist(display_arg, As, Ds),
-        maplist([D, X]>>format(atom(X), "~w", [D]), Ds, Xs),
+        maplist(goal_arg_text, As, Xs),
         atomic_list_concat(Xs, ', ', Inner),
         format(atom(T), "~w(~w)", [N, Inner])
     ;   format(atom(T), "~w", [G])
+    ).
+
+goal_arg_text(A, X) :-
+    (   atom(A) -> format(atom(X), "~q", [A])
+    ;   display_arg(A, D), format(atom(X), "~w", [D])
     ).

@@ -52,10 +52,21 @@
             world_melt/4,                 % +W0, +Part, +Into, -W
             nearby_spot/4,                % +W, +Cleared, +Moved, -Spot
             same_number/2,                % +A, +B
-            same_point/2                  % +P1, +P2
+            same_point/2,                 % +P1, +P2
+            finite_number/1,              % @Term
+            world_name_problem/2,         % +Name, -Why
+            world_keyword/1,              % ?Atom
+            world_point_problem/2,        % +p(X,Y,Z,P,R,G), -Why
+            world_loc_problem/2,          % +[X,Y,Z], -Why
+            world_ori_problem/2,          % +[Pitch,Roll,Grip], -Why
+            world_feat_problem/2,         % +[L,W,H], -Why
+            world_attr_value_problem/2,   % +Value, -Why
+            boxes_contact_pairs/2         % +[I-Box], -[I-J]
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(render).
 
 :- meta_predicate world_update_object(+, +, 2, -).
 
@@ -383,3 +394,281 @@ same_number(A, B) :-
 
 same_point(P1, P2) :-
     maplist(same_number, P1, P2).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   What may enter the world: names, numbers and their ranges.  Every
+   boundary (tasks, insert/3, world files) checks with these, so a NaN, an
+   infinity or a 1e308 never reaches the arithmetic above.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  finite_number(@X) is semidet.  An integer, or a float that is neither
+%   NaN nor an infinity.
+finite_number(X) :-
+    (   integer(X) -> true
+    ;   float(X), X =:= X, abs(X) =< 1.7976931348623157e308
+    ).
+
+%!  world_keyword(?Atom) is nondet.
+%
+%   Atoms the planner gives a meaning of its own where a part's name may
+%   stand: `nothing` is what an empty gripper holds (holding(nothing),
+%   "Released Object: nothing"); `none` is Pragma's "no part" (the
+%   discourse's "it" before any part was named).
+world_keyword(nothing).
+world_keyword(none).
+
+%!  world_name_problem(+Name, -Why) is semidet.
+%
+%   Name cannot name a part, because of Why (the end of a sentence that
+%   starts with the name).  A name is a non-empty atom that is not a
+%   keyword, with no control characters (newlines, tabs: they would break
+%   the lines of the report, of world files and of MOVES.MIC) and no
+%   spaces at either end (it would print like another name).  Spaces
+%   inside a name are allowed: 'My Part' works everywhere (quoted in
+%   Prolog and in the English shell).
+world_name_problem(N, Why) :-
+    (   \+ atom(N)
+    ->  format(atom(Why), "~q is not a name (a part's name is an atom)", [N])
+    ;   N == ''
+    ->  Why = 'the empty name cannot name a part'
+    ;   world_keyword(N)
+    ->  keyword_sense(N, Sense),
+        format(atom(Why), "~w is a keyword of the planner (~w), not a name for a part", [N, Sense])
+    ;   sub_atom(N, _, 1, _, C), char_code(C, K), ( K < 32 ; K =:= 127 )
+    ->  format(atom(Why), "~q cannot name a part: a name has no control characters (newlines, tabs)", [N])
+    ;   ( sub_atom(N, 0, 1, _, ' ') ; sub_atom(N, _, 1, 0, ' ') )
+    ->  format(atom(Why), "~q cannot name a part: a name does not begin or end with a space", [N])
+    ).
+
+keyword_sense(nothing, 'what an empty gripper holds').
+keyword_sense(none, 'no part at all').
+
+%   Cell bounds for parts (in): the work space of §3.2.1 lies well inside.
+cell_xy(100).
+cell_z(100).
+
+%!  world_point_problem(+Point, -Why) is semidet.
+%
+%   The simple range check of §3.2.1 on an arm point p(X,Y,Z,P,R,G):
+%   below the table, gripper 0..3 in, roll +-360, pitch +-90, too close to
+%   the body, behind the base, beyond the reach of the two 7 in links.
+%   Total on any finite numbers (no overflow), and refuses the others.
+world_point_problem(p(X,Y,Z,P,R,G), Why) :-
+    (   \+ maplist(finite_number, [X,Y,Z,P,R,G])
+    ->  Why = 'not a point of finite numbers'
+    ;   Z < -1.0e-6             -> Why = 'below the table'
+    ;   G < -1.0e-6             -> Why = 'beyond the gripper range (0 to 3 in)'
+    ;   G > 3 + 1.0e-6          -> Why = 'beyond the gripper range (0 to 3 in)'
+    ;   abs(R) > 360 + 1.0e-6   -> Why = 'beyond the roll range (+-360 degrees)'
+    ;   abs(P) > 90 + 1.0e-6    -> Why = 'beyond the pitch range (+-90 degrees)'
+    ;   huge([X,Y,Z])
+    ->  (   X < -1.0e-6 -> Why = 'beyond the base range (+-90 degrees)' ; Why = 'beyond reach' )
+    ;   sqrt(X*X + Y*Y) < 2.25  -> Why = 'too close to the body'
+    ;   X < -1.0e-6             -> Why = 'beyond the base range (+-90 degrees)'
+    ;   Rr is sqrt(X*X + Y*Y),
+        Pr is P*pi/180,
+        R0 is Rr - 3.8*cos(Pr), Z0 is Z - 3.8*sin(Pr) - 7.625,
+        sqrt(R0*R0 + Z0*Z0) > 14 + 1.0e-9
+    ->  Why = 'beyond reach'
+    ).
+
+%   Far beyond any reach: the arithmetic of the check is not needed.
+huge(Vs) :- member(V, Vs), abs(V) > 1000, !.
+
+%!  world_loc_problem(+Loc, -Why) is semidet.
+%
+%   A part's location: three finite numbers, |X| and |Y| at most 100 in,
+%   Z from 0 (the table) to 100 in.
+world_loc_problem(L, Why) :-
+    (   \+ ( is_list(L), length(L, 3), maplist(number, L) )
+    ->  format(atom(Why), "~q is not a location [X,Y,Z] of numbers", [L])
+    ;   \+ maplist(finite_number, L)
+    ->  display_arg(L, LT),
+        format(atom(Why), "~w is not a location: its coordinates must be finite numbers", [LT])
+    ;   L = [X,Y,Z], cell_xy(XY), cell_z(ZM),
+        (   Z < -1.0e-6 -> Part = 'below the table'
+        ;   ( abs(X) > XY ; abs(Y) > XY ; Z > ZM ) -> Part = 'outside the cell (|X| and |Y| at most 100 in, Z at most 100 in)'
+        )
+    ->  display_arg(L, LT), format(atom(Why), "~w is ~w", [LT, Part])
+    ).
+
+%!  world_ori_problem(+Ori, -Why) is semidet.
+%
+%   A part's orientation [Pitch,Roll,Grip], the arm's pose when it grips
+%   the part: pitch +-90 degrees, roll +-360 degrees, grip 0..3 in.
+world_ori_problem(O, Why) :-
+    (   \+ ( is_list(O), length(O, 3), maplist(number, O) )
+    ->  format(atom(Why), "~q is not an orientation [Pitch,Roll,Grip] of numbers", [O])
+    ;   \+ maplist(finite_number, O)
+    ->  display_arg(O, OT),
+        format(atom(Why), "~w is not an orientation: its values must be finite numbers", [OT])
+    ;   O = [P,R,G],
+        (   abs(P) > 90 + 1.0e-6 -> Part = 'beyond the pitch range (+-90 degrees)'
+        ;   abs(R) > 360 + 1.0e-6 -> Part = 'beyond the roll range (+-360 degrees)'
+        ;   ( G < -1.0e-6 ; G > 3 + 1.0e-6 ) -> Part = 'beyond the gripper range (0 to 3 in)'
+        )
+    ->  display_arg(O, OT), format(atom(Why), "orientation ~w is ~w", [OT, Part])
+    ).
+
+%!  world_feat_problem(+Feat, -Why) is semidet.
+%
+%   A part's dimensions [L,W,H]: finite numbers from 0.01 in (what
+%   MOVES.MIC can tell apart) to 100 in.
+world_feat_problem(F, Why) :-
+    (   \+ ( is_list(F), length(F, 3), maplist(number, F) )
+    ->  format(atom(Why), "~q are not features [L,W,H] of numbers", [F])
+    ;   \+ maplist(finite_number, F)
+    ->  display_arg(F, FT),
+        format(atom(Why), "~w are not features: dimensions must be finite numbers", [FT])
+    ;   member(V, F), ( V < 0.01 ; V > 100 )
+    ->  display_arg(F, FT),
+        format(atom(Why), "~w are not features: dimensions are 0.01 to 100 in", [FT])
+    ).
+
+%!  world_attr_value_problem(+Value, -Why) is semidet.
+%
+%   An attribute's value is an atom (spaces and all: 'dark red') or a
+%   finite number.
+world_attr_value_problem(V, Why) :-
+    (   atom(V) -> fail
+    ;   number(V) -> \+ finite_number(V), num_text(V, VT), format(atom(Why), "~w is not a finite number", [VT])
+    ;   copy_term(V, V1), numbervars(V1, 0, _),
+        format(atom(Why), "~W is not an attribute value (an atom such as red or 'dark red', or a number)",
+               [V1, [quoted(true), numbervars(true)]])
+    ).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Which boxes meet: a hierarchical grid, for world files of thousands of
+   parts (checking every pair is quadratic; the old check, with a lookup
+   per pair, cubic).
+
+   Every box, grown by a margin far above eps, gets a level: the smallest
+   k with S0*2^k >= its largest extent, S0 the smallest box's.  It is
+   entered into the cells of side S0*2^k it meets (at most 2 an axis), at
+   its own level and at every coarser level some box lives on.  Two boxes
+   that meet share a cell at the coarser one's level, where that one is
+   "native": so, cell by cell, each native is tested against every other
+   box there.  A pair is kept only in the cell holding the low corner of
+   the two boxes' intersection, so each is found once.  The cost grows
+   with the number of boxes and of levels in use, not with their square.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  boxes_contact_pairs(+IBoxes, -Pairs) is det.
+%
+%   IBoxes is a list of I-box(X0,X1,Y0,Y1,Z0,Z1) with distinct integers I;
+%   Pairs the sorted list of I-J, I < J, whose boxes, each grown by 1e-5
+%   in, intersect: every pair that shares volume, rests one on the other
+%   or touches is in it (and pairs closer than 2e-5 in: test them).
+boxes_contact_pairs([], []) :- !.
+boxes_contact_pairs(IBoxes, Pairs) :-
+    length(IBoxes, N),
+    functor(Ids, ids, N), functor(GBs, gbs, N),
+    grow_all(IBoxes, 1, 1.0e-5, Ids, GBs, 1.0e300, S00),
+    S0 is max(S00, 1.0e-4),
+    functor(Lvs, lvs, N),
+    levels(1, N, S0, GBs, Lvs, Ks0), sort(Ks0, Ks),
+    entries(1, N, S0, Ks, GBs, Lvs, Entries, []),
+    msort(Entries, Sorted),
+    group_cells(Sorted, S0, GBs, Ids, Pairs0, []),
+    sort(Pairs0, Pairs).
+
+grow_all([], _, _, _, _, S, S).
+grow_all([I-box(X0,X1,Y0,Y1,Z0,Z1)|Bs], P, G, Ids, GBs, S0, S) :-
+    A0 is X0 - G, A1 is X1 + G, B0 is Y0 - G, B1 is Y1 + G, C0 is Z0 - G, C1 is Z1 + G,
+    E is max(A1 - A0, max(B1 - B0, C1 - C0)),
+    arg(P, Ids, I), arg(P, GBs, b(A0,A1,B0,B1,C0,C1,E)),
+    S1 is min(S0, E), P1 is P + 1,
+    grow_all(Bs, P1, G, Ids, GBs, S1, S).
+
+levels(P, N, _, _, _, []) :- P > N, !.
+levels(P, N, S0, GBs, Lvs, [K|Ks]) :-
+    arg(P, GBs, b(_,_,_,_,_,_,E)),
+    R is E / S0,
+    (   R =< 1
+    ->  K = 0
+    ;   K0 is max(0, ceiling(log(R)/log(2)) - 1),
+        smallest_level(K0, S0, E, K)
+    ),
+    arg(P, Lvs, K),
+    P1 is P + 1,
+    levels(P1, N, S0, GBs, Lvs, Ks).
+
+smallest_level(K0, S0, E, K) :-
+    (   S0 * 2**K0 >= E -> K = K0 ; K1 is K0 + 1, smallest_level(K1, S0, E, K) ).
+
+%   Entries c(Level,IX,IY,IZ)-Native-P, Native n (the box's own level) or o.
+entries(P, N, _, _, _, _, E, E) :- P > N, !.
+entries(P, N, S0, Ks, GBs, Lvs, E0, E) :-
+    arg(P, GBs, B), arg(P, Lvs, KB),
+    level_entries(Ks, KB, S0, P, B, E0, E1),
+    P1 is P + 1,
+    entries(P1, N, S0, Ks, GBs, Lvs, E1, E).
+
+level_entries([], _, _, _, _, E, E).
+level_entries([K|Ks], KB, S0, P, B, E0, E) :-
+    (   K < KB
+    ->  E1 = E0
+    ;   S is S0 * 2**K,
+        ( K =:= KB -> Nat = n ; Nat = o ),
+        B = b(A0,A1,B0,B1,C0,C1,_),
+        IX0 is floor(A0/S), IX1 is floor(A1/S),
+        IY0 is floor(B0/S), IY1 is floor(B1/S),
+        IZ0 is floor(C0/S), IZ1 is floor(C1/S),
+        cells_x(IX0, IX1, IY0, IY1, IZ0, IZ1, K, Nat, P, E0, E1)
+    ),
+    level_entries(Ks, KB, S0, P, B, E1, E).
+
+cells_x(X, X1, Y0, Y1, Z0, Z1, K, N, P, E0, E) :-
+    (   X > X1 -> E = E0
+    ;   cells_y(Y0, Y1, X, Z0, Z1, K, N, P, E0, E1),
+        X2 is X + 1, cells_x(X2, X1, Y0, Y1, Z0, Z1, K, N, P, E1, E)
+    ).
+cells_y(Y, Y1, X, Z0, Z1, K, N, P, E0, E) :-
+    (   Y > Y1 -> E = E0
+    ;   cells_z(Z0, Z1, X, Y, K, N, P, E0, E1),
+        Y2 is Y + 1, cells_y(Y2, Y1, X, Z0, Z1, K, N, P, E1, E)
+    ).
+cells_z(Z, Z1, X, Y, K, N, P, E0, E) :-
+    (   Z > Z1 -> E = E0
+    ;   E0 = [c(K,X,Y,Z)-N-P|E1],
+        Z2 is Z + 1, cells_z(Z2, Z1, X, Y, K, N, P, E1, E)
+    ).
+
+%   Sorted entries Cell-Native-P: natives (n) come before others (o).
+group_cells([], _, _, _, Ps, Ps).
+group_cells([C-N-P|Es], S0, GBs, Ids, Ps0, Ps) :-
+    take_cell(Es, C, n, Ns0, Os, Rest),
+    (   N == n -> Ns = [P|Ns0], Os1 = Os ; Ns = Ns0, Os1 = [P|Os] ),
+    C = c(K,_,_,_), S is S0 * 2**K,
+    native_pairs(Ns, Os1, C, S, GBs, Ids, Ps0, Ps1),
+    group_cells(Rest, S0, GBs, Ids, Ps1, Ps).
+
+take_cell([C1-N-P|Es], C, _, Ns, Os, Rest) :- C1 == C, !,
+    (   N == n -> Ns = [P|Ns1], Os = Os1 ; Ns = Ns1, Os = [P|Os1] ),
+    take_cell(Es, C, N, Ns1, Os1, Rest).
+take_cell(Rest, _, _, [], [], Rest).
+
+native_pairs([], _, _, _, _, _, Ps, Ps).
+native_pairs([P|Ns], Os, C, S, GBs, Ids, Ps0, Ps) :-
+    arg(P, GBs, BP),
+    test_with(Ns, P, BP, C, S, GBs, Ids, Ps0, Ps1),
+    test_with(Os, P, BP, C, S, GBs, Ids, Ps1, Ps2),
+    native_pairs(Ns, Os, C, S, GBs, Ids, Ps2, Ps).
+
+test_with([], _, _, _, _, _, _, Ps, Ps).
+test_with([Q|Qs], P, BP, C, S, GBs, Ids, Ps0, Ps) :-
+    arg(Q, GBs, BQ),
+    (   meet_here(BP, BQ, C, S)
+    ->  arg(P, Ids, I), arg(Q, Ids, J),
+        ( I < J -> Ps0 = [I-J|Ps1] ; Ps0 = [J-I|Ps1] )
+    ;   Ps1 = Ps0
+    ),
+    test_with(Qs, P, BP, C, S, GBs, Ids, Ps1, Ps).
+
+%   The grown boxes intersect, and the low corner of the intersection is
+%   in cell C (of side S): the one cell where this pair is kept.
+meet_here(b(A0,A1,B0,B1,C0,C1,_), b(D0,D1,E0,E1,F0,F1,_), c(_,IX,IY,IZ), S) :-
+    LX is max(A0, D0), LX =< min(A1, D1),
+    LY is max(B0, E0), LY =< min(B1, E1),
+    LZ is max(C0, F0), LZ =< min(C1, F1),
+    floor(LX/S) =:= IX, floor(LY/S) =:= IY, floor(LZ/S) =:= IZ.

@@ -1,11 +1,14 @@
 /*  bench.pl -- `make bench` for the planner: wall time per task on the
-    appendix worlds and on a 20-part tower reversal.  Output is silenced
+    appendix worlds and on a 20-part tower reversal, world files of 1,000
+    and 10,000 parts, and MOVES.MIC's cost per line.  Output is silenced
     while timing; each figure is the mean of several runs.  */
 :- create_prolog_flag(rvg_embedded, true, []).
 :- prolog_load_context(directory, D),
    atom_concat(D, '/../../prolog/planner.pl', P), use_module(P),
    atom_concat(D, '/util.pl', U), use_module(U).
 :- use_module('../../prolog/world').
+:- use_module('../../prolog/worldfile').
+:- use_module('../../prolog/miclog').
 
 time_runs(Label, N, Setup, Goal) :-
     numlist(1, N, Is),
@@ -37,6 +40,80 @@ reverse_tower :-
                                 atom_concat(t, I, A), atom_concat(t, J, B),
                                 putOn(A, B) )).
 
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   World files.  worldfile_load/2 checks the cell with a grid
+   (boxes_contact_pairs/2).  The reference is the naive pairwise check,
+   kept here only: every pair of parts for overlaps, every part against
+   every other for a support, on boxes computed once (the code before
+   issue 13 also looked each box up per pair: 54 s for 1,000 parts, and
+   10,000 did not finish).  Both check the same thing; the ratio is of
+   the checks alone, and the load line is the whole of worldfile_load.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+naive_physics(Objs, NOverlaps, NFloats) :-
+    findall(B, ( member(O, Objs), object_box(O, B) ), Bs),
+    aggregate_all(count, ( append(_, [A|Rest], Bs), member(B, Rest), boxes_overlap(A, B) ), NOverlaps),
+    aggregate_all(count, ( member(T, Bs), T = box(_,_,_,_,Z,_), \+ same_number(Z, 0),
+                           \+ ( member(U, Bs), U \== T, naive_rests(T, U) ) ), NFloats).
+
+naive_rests(box(A0,A1,B0,B1,ZT,_), box(D0,D1,E0,E1,_,ZB)) :-
+    same_number(ZT, ZB),
+    footprints_overlap(box(A0,A1,B0,B1,0,0), box(D0,D1,E0,E1,0,0)).
+
+grid_physics(Objs, NOverlaps, NFloats) :-
+    findall(I-B, ( nth1(I, Objs, O), object_box(O, B) ), IBs),
+    boxes_contact_pairs(IBs, Pairs),
+    length(Objs, N), pairs_values(IBs, Boxes), compound_name_arguments(BT, b, Boxes),
+    aggregate_all(count, ( member(I-J, Pairs), arg(I, BT, A), arg(J, BT, B), boxes_overlap(A, B) ), NOverlaps),
+    functor(Sup, s, N),
+    forall(( member(I-J, Pairs), arg(I, BT, A), arg(J, BT, B),
+             ( naive_rests(A, B), T = I ; naive_rests(B, A), T = J ) ),
+           nb_setarg(T, Sup, true)),
+    aggregate_all(count, ( between(1, N, I), arg(I, BT, box(_,_,_,_,Z,_)), \+ same_number(Z, 0),
+                           arg(I, Sup, F), F \== true ), NFloats).
+
+wall(G, T) :- get_time(T0), once(G), get_time(T1), T is (T1 - T0) * 1000.
+
+bench_world(N, Runs, NaiveRuns) :-
+    tmp_file(bench_world, F),
+    write_grid_world(F, N),
+    load_times(Runs, F, 0, Sum),
+    Load is Sum / Runs,
+    worldfile_load(F, w(Objs, _, _)),
+    wall(grid_physics(Objs, GO, GF), TG),
+    (   NaiveRuns > 0
+    ->  wall(naive_physics(Objs, NO, NF), TN), Est = '',
+        assertion(GO-GF == NO-NF)
+    ;   Small is 1000, length(Sub, Small), append(Sub, _, Objs),
+        wall(naive_physics(Sub, _, _), T1k),
+        TN is T1k * (N / Small) ** 2, Est = ' (estimated: (N/1,000)^2 x its 1,000-part time)'
+    ),
+    Ratio is TN / TG,
+    format("planner world load, ~D parts: ~1f ms (worldfile_load, mean of ~d) | checks: grid ~1f ms, pairwise ~1f ms~w | ratio ~2fx~n",
+           [N, Load, Runs, TG, TN, Est, Ratio]),
+    delete_file(F).
+
+load_times(0, _, S, S) :- !.
+load_times(K, F, S0, S) :-
+    wall(worldfile_load(F, _), T), S1 is S0 + T, K1 is K - 1,
+    load_times(K1, F, S1, S).
+
+%   MOVES.MIC: the mean cost of a line over the first 200 lines and over
+%   the 200 after 3,000 (the log used to be rewritten whole per line).
+bench_miclog :-
+    tmp_file(bench_mic, F),
+    P = p(6,0,3,-90,0,0),
+    with_output_to(string(_),
+        ( miclog_start(F, p(5,0,0,-90,0,0)),
+          miclog_listener(task_started(moveArm([6,0,3]))),
+          wall(forall(between(1, 200, _), miclog_listener(moved(P, P, nothing))), T1),
+          forall(between(1, 2800, _), miclog_listener(moved(P, P, nothing))),
+          wall(forall(between(1, 200, _), miclog_listener(moved(P, P, nothing))), T2),
+          miclog_reset )),
+    A is T1 / 200, B is T2 / 200, R is B / A,
+    format("planner MOVES.MIC per line: ~3f ms (lines 1-200) | ~3f ms (lines 3,001-3,200) | ratio ~2fx~n", [A, B, R]),
+    delete_file(F).
+
 main :-
     time_runs('assemble (Appendix A)', 50, setup_a, assemble(part1, part2, [8.0,0.0,0.0])),
     time_runs('stack (Appendix F)', 50, setup_f, stack(part1, part2, part3, [3.0,3.0,0.0])),
@@ -47,4 +124,7 @@ main :-
                                     world_rests_on(W, A, B) ))
     ->  format("planner tower reversal check: t1 on t2 on ... on t20 at [7,3,0]: ok~n")
     ;   format("planner tower reversal check: FAILED~n"), halt(1)
-    ).
+    ),
+    bench_world(1000, 5, 1),
+    bench_world(10000, 3, 0),
+    bench_miclog.

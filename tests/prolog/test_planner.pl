@@ -106,7 +106,7 @@ test(failure_midway_keeps_the_world_true) :-
     assertion(LastLine == "move ( 3.00, 3.00, 5.00, -90.00, 0.00, 3.00 )"),
     %   and micc compiles it: the file is a whole program.
     repo_path('micc/micc', Micc),
-    atom_concat(Mic, '.lst', Lst), atom_concat(Mic, '.opc', Opc),
+    temp_dir(LD), directory_file_path(LD, 'M.LST', Lst), directory_file_path(LD, 'M.OPC', Opc),
     process_create(Micc, ['-l', Lst, '-o', Opc, Mic], [stdout(null), stderr(null), process(P)]),
     process_wait(P, Status),
     assertion(Status == exit(0)),

@@ -123,4 +123,18 @@ test(ctrl_c_stops_before_the_next_motion, [cleanup(stop_check_off)]) :-
 
 stop_check_off :- motion_set_stop_check(fail), motion_remove_listener(test_count).
 
+test(reset_while_connected_keeps_the_real_arm, [cleanup(planner:set_setting(connected, no))]) :-
+    with_output_to(string(_), planner:initialize),
+    current_world(W0), world_set_arm(W0, [6,0,4], [-90,0,3], W1), set_world(W1),
+    planner:set_setting(connected, yes),
+    once(pragma:reset_world(W)),
+    once(world_arm(W, [6,0,4], _)),
+    once(world_object(W, part1, [5,5,0], _, _)).
+test(reset_while_connected_and_holding_is_refused, [cleanup(planner:set_setting(connected, no))]) :-
+    with_output_to(string(_), planner:initialize),
+    current_world(W0), world_set_held(W0, part1, W1), set_world(W1),
+    planner:set_setting(connected, yes),
+    with_output_to(string(S), \+ pragma:reset_world(_)),
+    once(sub_string(S, _, _, _, "holding part1")).
+
 :- end_tests(pragma).

@@ -18,4 +18,18 @@ test(header_text_integers_get_a_decimal) :-
     goal_header_text(stack(part1, part2, part3, [3, 3.75, 0]), T),
     T == 'STACK( Part1, Part2, Part3, [3.0, 3.75, 0.0] )'.
 
+%   Issue 13: a report never fails on a number.  num_text/2 used to raise
+%   float_overflow on 1e308 (round(N*1e6)) and `undefined` on NaN.
+test(huge_and_non_finite_numbers_print) :-
+    Nan is nan, Inf is inf, NInf is -inf,
+    num_text(1.0e308, A), A == '1.0e+308',
+    num_text(Nan, B), B == nan,
+    num_text(Inf, C), C == inf,
+    num_text(NInf, D), D == '-inf',
+    list_text([1.0e308, 0, Nan], E), E == '[1.0e+308,0,nan]',
+    fixed2(Nan, F), F == nan.
+test(goal_text_quotes_names_that_need_it) :-
+    goal_text(putOn('My Part', part3), T), T == 'putOn(\'My Part\', part3)',
+    goal_text(fetchFromTo(part1, [3.0, 4.5, 0]), T2), T2 == 'fetchFromTo(part1, [3,4.5,0])'.
+
 :- end_tests(render).

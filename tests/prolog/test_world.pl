@@ -1,4 +1,6 @@
 :- use_module('../../prolog/world').
+:- use_module(library(random)).
+:- use_module(library(ordsets)).
 :- begin_tests(world).
 
 f_world(W) :-
@@ -118,5 +120,35 @@ test(world_problems_are_the_world_file_rules) :-
     assertion(world_problem(W2, floats(part1))),
     world_set_held(W0, part1, W3),
     assertion(world_problem(W3, held_away(part1))).
+
+%   The grid of boxes_contact_pairs/2 finds every pair the pairwise check
+%   finds: 300 seeded sets of boxes of mixed sizes (0.01 to 40 in), many
+%   touching exactly (on a 0.25 in lattice) or resting on each other.
+test(contact_pairs_are_the_pairwise_ones) :-
+    forall(between(1, 300, Seed),
+           ( set_random(seed(Seed)),
+             random_between(2, 40, N),
+             numlist(1, N, Is),
+             maplist(random_box, Is, IBs),
+             boxes_contact_pairs(IBs, Pairs),
+             findall(I-J, ( member(I-A, IBs), member(J-B, IBs), I < J, near(A, B) ), Want),
+             findall(I-J, ( member(I-A, IBs), member(J-B, IBs), I < J, touching(A, B) ), Must),
+             assertion(ord_subset(Must, Pairs)),
+             assertion(ord_subset(Pairs, Want)) )).
+
+random_box(I, I-box(X0,X1,Y0,Y1,Z0,Z1)) :-
+    random_member(Sz, [0.01, 0.25, 0.5, 1, 1, 2, 5, 40]),
+    random_between(0, 40, XI), random_between(0, 40, YI), random_between(0, 12, ZI),
+    X0 is XI*0.25, Y0 is YI*0.25, Z0 is ZI*0.25,
+    random_member(DX, [1, 1, 0.5, 2]), random_member(DZ, [1, 0.5]),
+    X1 is X0 + Sz*DX, Y1 is Y0 + Sz, Z1 is Z0 + Sz*DZ.
+
+%   Closed boxes meet (volume, a face, an edge or a corner in common).
+touching(box(A0,A1,B0,B1,C0,C1), box(D0,D1,E0,E1,F0,F1)) :-
+    max(A0,D0) =< min(A1,D1), max(B0,E0) =< min(B1,E1), max(C0,F0) =< min(C1,F1).
+%   Within the 2e-5 in the grid may add.
+near(box(A0,A1,B0,B1,C0,C1), box(D0,D1,E0,E1,F0,F1)) :-
+    G = 2.1e-5,
+    max(A0,D0) =< min(A1,D1) + G, max(B0,E0) =< min(B1,E1) + G, max(C0,F0) =< min(C1,F1) + G.
 
 :- end_tests(world).

@@ -6,12 +6,17 @@
             normalise/2,                  % +Text, -Lines
             repo_path/2,                  % +Relative, -Absolute
             run_planner/3,                % +Goals, +Stdin, -Lines
-            in_temp_dir/1                 % :Goal
+            in_temp_dir/1,                % :Goal
+            temp_dir/1,                   % -Dir (new, empty)
+            run_planner_in/5,             % +Dir, +Goals, +Stdin, -Out, -Err
+            file_bytes/2,                 % +File, -Bytes
+            write_grid_world/2            % +File, +N
           ]).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(apply)).
 :- use_module(library(strings)).
+:- use_module(library(filesex)).
 
 :- meta_predicate capture(0, -), in_temp_dir(0).
 
@@ -72,6 +77,49 @@ run_planner(Goals, Stdin, Lines) :-
     normalise(S, Lines).
 
 in_temp_dir(Goal) :-
-    tmp_file(rvgtest, D), make_directory(D),
+    temp_dir(D),
     working_directory(Old, D),
     setup_call_cleanup(true, Goal, working_directory(_, Old)).
+
+%!  temp_dir(-Dir) is det.
+%
+%   A new empty directory under the temp dir, removed with its contents
+%   when the process halts.
+temp_dir(D) :-
+    tmp_file(rvgtest, D), make_directory(D),
+    at_halt(catch(delete_directory_and_contents(D), _, true)).
+
+%!  run_planner_in(+Dir, +Goals, +Stdin, -Out, -Err) is det.
+%
+%   As run_planner/3, in Dir, with standard output and standard error as
+%   strings (not normalised).
+run_planner_in(Dir, Goals, Stdin, Out, Err) :-
+    current_prolog_flag(executable, Swipl),
+    repo_path('prolog/planner.pl', P),
+    process_create(Swipl, ['-q', '-g', Goals, '-t', halt, P],
+                   [cwd(Dir), stdin(pipe(In)), stdout(pipe(O)), stderr(pipe(E)), process(Pid)]),
+    format(In, "~w", [Stdin]), close(In),
+    read_string(O, _, Out), close(O),
+    read_string(E, _, Err), close(E),
+    process_wait(Pid, _).
+
+%!  file_bytes(+File, -Bytes) is det.
+file_bytes(F, Bytes) :-
+    read_file_to_codes(F, Bytes, [encoding(octet)]).
+
+%!  write_grid_world(+File, +N) is det.
+%
+%   A world file of N parts (0.5 in cubes, each with a colour): the first
+%   half on the table on a grid 0.6 in apart, the rest each on one of
+%   them, and the arm at home.  For the scale test and the bench.
+write_grid_world(File, N) :-
+    Bottom is (N + 1) // 2,
+    K is ceiling(sqrt(Bottom)),
+    setup_call_cleanup(open(File, write, S),
+        ( forall(between(1, N, I),
+                 ( J is (I - 1) mod Bottom, Layer is (I - 1) // Bottom,
+                   X is -20 + 0.6 * (J mod K), Y is -20 + 0.6 * (J // K), Z is 0.5 * Layer,
+                   format(S, "loc(p~d, [~4f,~4f,~1f], [-90,0,0.5]). feat(p~d, [0.5,0.5,0.5]). attr(p~d, colour, red).~n",
+                          [I, X, Y, Z, I, I]) )),
+          format(S, "arm([5,0,5], [-90,0,3]).~nholding(nothing).~n", []) ),
+        close(S)).
