@@ -1,9 +1,9 @@
 /*
 ** bench_link.c: protocol round trips per second against tmsim on a pty.
 **
-** Starts ./tmsim with --speed-factor 0 (moves take no time), then times
+** Starts ./tmsim with --instant (moves take no time), then times
 ** @READ exchanges, zero-length @STEPs, and full CALC moves between two
-** Appendix B points (IK + @STEP + reply).  A pty is far faster than the
+** Appendix B points (IK + @STEP + reply + the @READ that checks it).  A pty is far faster than the
 ** arm's 9600 baud line (about 960 bytes/s, so a @READ exchange costs ~35
 ** ms on the wire); the numbers measure the software, not the link.
 */
@@ -40,7 +40,7 @@ int main(void)
   const tm_pose a = { 5, 0, 5, -90, 0, 0 }, b = { 8, 0, 5, -90, 90, 3 };
 
   snprintf(link, sizeof link, "/tmp/bench-tmsim-%d", (int)getpid());
-  char *argv[] = { "tmsim", "--link", link, "--speed-factor", "0", "--quiet", NULL };
+  char *argv[] = { "tmsim", "--link", link, "--instant", "--quiet", NULL };
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);  /* its pty name */
@@ -70,8 +70,8 @@ int main(void)
   double t3 = now_s();
 
   printf("bench_link: @READ round trips   %8.0f /s  (%d in %.3f s)\n", n / (t1 - t0), n, t1 - t0);
-  printf("bench_link: @STEP 0 round trips %8.0f /s  (%d in %.3f s)\n", n / (t2 - t1), n, t2 - t1);
-  printf("bench_link: calc_move (IK+@STEP) %7.0f /s  (%d in %.3f s)\n", n / (t3 - t2), n, t3 - t2);
+  printf("bench_link: @STEP 0 (+ its @READ)%7.0f /s  (%d in %.3f s)\n", n / (t2 - t1), n, t2 - t1);
+  printf("bench_link: calc_move (IK+@STEP+@READ) %5.0f /s  (%d in %.3f s)\n", n / (t3 - t2), n, t3 - t2);
   calc_disconnect(c);
   kill(pid, SIGTERM);
   waitpid(pid, NULL, 0);

@@ -7,9 +7,9 @@
 ** @READ), send target counts minus registers as one @STEP, and map the
 ** protocol's outcome onto the planner's four: ok, rejected, stopped (the
 ** registers were re-read, so the actual pose is known), lost (they could
-** not be).  Once lost, the connection refuses motion until it is
-** reconnected, because a planner that moves from a wrong position can
-** drive the arm into the table.
+** not be, or the controller restarted and reset them).  Once lost, the
+** connection refuses motion until it is reconnected, because a planner
+** that moves from a wrong position can drive the arm into the table.
 */
 #include "calc_core.h"
 
@@ -21,6 +21,7 @@
 struct calc {
   tm_proto *p;                  /* the protocol session */
   int lost;                     /* position unknown since the last failure */
+  tm_fault lost_fault;          /* the fault that lost it */
   char why_lost[TM_LINK_ERRLEN];/* what lost it */
 };
 
@@ -99,21 +100,61 @@ static void set_known(calc_result *r, const int32_t reg[TM_NMOTORS])
   fk_snap(reg, &r->actual);
 }
 
-static void lose(calc *c, calc_result *r, const char *why)
+static void lose(calc *c, calc_result *r, tm_fault f, const char *why)
 {
   c->lost = 1;
+  c->lost_fault = f;
   snprintf(c->why_lost, sizeof c->why_lost, "%s", why);
   set_reason(r, CALC_LOST, why);
+  r->fault = f;
   r->known = 0;
+}
+
+/* Motion refused because an earlier fault lost the position. */
+static calc_outcome still_lost(calc *c, calc_result *r)
+{
+  snprintf(r->reason, sizeof r->reason,
+           "position unknown since an earlier fault (%.180s); reconnect", c->why_lost);
+  r->outcome = CALC_LOST;
+  r->fault = c->lost_fault;
+  return r->outcome;
+}
+
+/* The environment's timeouts: 0, or -1 with a message naming the variable. */
+static int env_timeouts(tm_proto *p, char *err, size_t errlen)
+{
+  const char *scale = getenv("TEACHMOVER_TIMEOUT_SCALE");
+  const char *reply = getenv("TEACHMOVER_REPLY_MS");
+  double k;
+  long ms;
+  if (scale && *scale) {
+    if (tm_parse_double(scale, 0.001, 1000, &k) < 0) {
+      snprintf(err, errlen, "TEACHMOVER_TIMEOUT_SCALE=\"%.40s\" is not a number in 0.001..1000",
+               scale);
+      return -1;
+    }
+    tm_proto_set_timeout_scale(p, k);
+  }
+  if (reply && *reply) {
+    if (tm_parse_long(reply, 1, 60000, &ms) < 0) {
+      snprintf(err, errlen, "TEACHMOVER_REPLY_MS=\"%.40s\" is not an integer in 1..60000",
+               reply);
+      return -1;
+    }
+    tm_proto_set_reply_ms(p, (int)ms);
+  }
+  return 0;
 }
 
 calc *calc_connect(const char *port, char *err, size_t errlen)
 {
   calc *c;
   tm_proto *p = tm_proto_open(port, err, errlen);
-  const char *scale = getenv("TEACHMOVER_TIMEOUT_SCALE");
   if (p == NULL) return NULL;
-  if (scale && atof(scale) > 0) tm_proto_set_timeout_scale(p, atof(scale));
+  if (env_timeouts(p, err, errlen) < 0) {
+    tm_proto_close(p);
+    return NULL;
+  }
   if (tm_proto_read(p, NULL, NULL) < 0) {
     snprintf(err, errlen, "%s: no TeachMover answers: %s", port, tm_proto_error(p));
     tm_proto_close(p);
@@ -138,16 +179,23 @@ void calc_disconnect(calc *c)
 int calc_is_lost(const calc *c) { return c->lost; }
 tm_proto *calc_proto(calc *c) { return c->p; }
 
-/* Map the protocol's result of a motion command onto CALC's outcomes. */
+/* Map the protocol's result of a motion command onto CALC's outcomes.  A
+** controller restart loses the position although the registers were read:
+** they were reset, and no longer say where a real arm is. */
 static calc_outcome finish(calc *c, const tm_proto_result *pr, calc_result *r)
 {
-  if (pr->status == TM_PROTO_LOST) {
-    lose(c, r, pr->why);
+  if (pr->status == TM_PROTO_LOST || pr->fault == TM_FAULT_RESTART) {
+    lose(c, r, pr->fault, pr->why);
     return r->outcome;
   }
   set_known(r, pr->reg);
-  if (pr->status == TM_PROTO_OK) r->outcome = CALC_OK;
-  else set_reason(r, CALC_STOPPED, pr->why);
+  r->moved = pr->moved;
+  if (pr->status == TM_PROTO_OK) {
+    r->outcome = CALC_OK;
+  } else {
+    set_reason(r, CALC_STOPPED, pr->why);
+    r->fault = pr->fault;
+  }
   return r->outcome;
 }
 
@@ -162,12 +210,9 @@ calc_outcome calc_move(calc *c, const tm_pose *to, int s, calc_result *r)
     set_reason(r, CALC_REJECTED, why);
     return r->outcome;
   }
-  if (c->lost) {
-    set_reason(r, CALC_LOST, "position unknown since an earlier failure; reconnect");
-    return r->outcome;
-  }
+  if (c->lost) return still_lost(c, r);
   if (!tm_proto_registers(c->p, reg) && tm_proto_read(c->p, reg, NULL) < 0) {
-    lose(c, r, tm_proto_error(c->p));
+    lose(c, r, tm_proto_fault(c->p), tm_proto_error(c->p));
     return r->outcome;
   }
   for (int i = 0; i < TM_NMOTORS; i++) d[i] = target[i] - reg[i];
@@ -179,10 +224,7 @@ calc_outcome calc_close_grip(calc *c, calc_result *r)
 {
   tm_proto_result pr;
   memset(r, 0, sizeof *r);
-  if (c->lost) {
-    set_reason(r, CALC_LOST, "position unknown since an earlier failure; reconnect");
-    return r->outcome;
-  }
+  if (c->lost) return still_lost(c, r);
   tm_proto_close_grip(c->p, &pr);
   return finish(c, &pr, r);
 }
@@ -192,7 +234,7 @@ int calc_read(calc *c, calc_result *r)
   int32_t reg[TM_NMOTORS];
   memset(r, 0, sizeof *r);
   if (tm_proto_read(c->p, reg, NULL) < 0) {
-    lose(c, r, tm_proto_error(c->p));
+    lose(c, r, tm_proto_fault(c->p), tm_proto_error(c->p));
     return -1;
   }
   r->outcome = CALC_OK;         /* known again, but motion waits for a reconnect */
@@ -206,7 +248,9 @@ int calc_reset(calc *c, calc_result *r)
   int code = tm_proto_reset(c->p);
   memset(r, 0, sizeof *r);
   if (code != 1) {
-    lose(c, r, code < 0 ? tm_proto_error(c->p) : "@RESET refused");
+    lose(c, r, code < 0 ? tm_proto_fault(c->p) : code == 2 ? TM_FAULT_STOP_KEY : TM_FAULT_LIMIT,
+         code < 0 ? tm_proto_error(c->p) : code == 2 ? "STOP key (@RESET aborted)"
+                                                      : "joint limit (@RESET refused, reply 0)");
     return -1;
   }
   c->lost = 0;

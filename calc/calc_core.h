@@ -13,6 +13,11 @@
 **     the target point (tm_ik_solve, the same counts micc stores with
 **     @QWRITE), and the @STEP sent is that minus the arm's registers;
 **   - after the position is lost, motion is refused until calc_connect.
+**
+** Every outcome but CALC_OK names its fault (tm_fault, the protocol's
+** kinds) and says how far the arm got (tm_moved), so
+** the planner can tell "the arm did not move" from "it stopped short" and
+** from "it got there but the move was not confirmed".
 */
 #ifndef calc_core_h
 #define calc_core_h
@@ -29,12 +34,14 @@ typedef enum calc_outcome {
   CALC_OK = 0,                  /* the arm is at the target */
   CALC_REJECTED,                /* the kinematics refused it; nothing sent */
   CALC_STOPPED,                 /* the move ended early; actual pose known */
-  CALC_LOST                     /* position unknown: reconnect to go on */
+  CALC_LOST                     /* position unknown (or reset by a restart): reconnect */
 } calc_outcome;
 
 typedef struct calc_result {
   calc_outcome outcome;         /* what happened */
-  char reason[TM_LINK_ERRLEN];  /* why, for anything but CALC_OK */
+  tm_fault fault;               /* which fault, for CALC_STOPPED and CALC_LOST */
+  tm_moved moved;               /* how far the arm got (CALC_STOPPED) */
+  char reason[TM_LINK_ERRLEN];  /* why, for anything but CALC_OK: the fault's words first */
   int known;                    /* reg/actual are valid */
   int32_t reg[TM_NMOTORS];      /* the arm's registers afterwards */
   tm_pose actual;               /* their forward kinematics */
@@ -52,7 +59,11 @@ int calc_ik(const tm_pose *p, int32_t counts[TM_NMOTORS], const char **why);
 /* Pose of register counts. */
 void calc_fk(const int32_t counts[TM_NMOTORS], tm_pose *p);
 
-/* Open PORT and synchronise: @READ the registers.  NULL and ERR on failure. */
+/* Open PORT and synchronise: @READ the registers.  NULL and ERR on failure.
+** $TEACHMOVER_TIMEOUT_SCALE (0.001..1000, multiplies motion timeouts) and
+** $TEACHMOVER_REPLY_MS (1..60000, the wait for a reply without motion,
+** default 2000) are read here; a value that is not a number in range is
+** refused with a message naming the variable. */
 calc *calc_connect(const char *port, char *err, size_t errlen);
 void calc_disconnect(calc *c);
 int calc_is_lost(const calc *c);

@@ -12,9 +12,12 @@
 **
 ** PORT defaults to $TEACHMOVER_PORT; S (0..15, the planner's scale)
 ** defaults to 14.  Exit status: 0 done, 1 the arm or the kinematics said
-** no (rejected, stopped, lost), 2 usage.  Every answer is one line, so a
-** script can read it.
+** no (rejected, stopped, lost), 2 usage: an unknown command or option, or
+** an argument that is not a number in range (X..GRIP finite decimals,
+** J1..J6 integers in -32768..32767, S an integer in 0..15), named on
+** stderr.  Every answer is one line, so a script can read it.
 */
+#include <float.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,21 +35,35 @@ static int usage(void)
   return 2;
 }
 
-static int get_doubles(char **argv, int n, double *v)
+/* A bad argument: say which, exit status 2. */
+static int bad_arg(const char *what, const char *arg, const char *want)
 {
-  for (int i = 0; i < n; i++) {
-    char *end;
-    v[i] = strtod(argv[i], &end);
-    if (end == argv[i] || *end) return -1;
-  }
+  fprintf(stderr, "calc: %s \"%.40s\" is not %s\n", what, arg, want);
+  return 2;
+}
+
+/* X Y Z PITCH ROLL GRIP: six finite numbers.  0, or the exit status 2. */
+static int get_pose(char **argv, tm_pose *p)
+{
+  static const char *const names[6] = { "X", "Y", "Z", "PITCH", "ROLL", "GRIP" };
+  double v[6];
+  for (int i = 0; i < 6; i++)
+    if (tm_parse_double(argv[i], -DBL_MAX, DBL_MAX, &v[i]) < 0)
+      return bad_arg(names[i], argv[i], "a finite number");
+  *p = (tm_pose){ v[0], v[1], v[2], v[3], v[4], v[5] };
   return 0;
 }
 
-static int get_pose(char **argv, tm_pose *p)
+/* J1..J6: six 16-bit register counts.  0, or the exit status 2. */
+static int get_counts(char **argv, int32_t k[TM_NMOTORS])
 {
-  double v[6];
-  if (get_doubles(argv, 6, v) < 0) return -1;
-  *p = (tm_pose){ v[0], v[1], v[2], v[3], v[4], v[5] };
+  static const char *const names[6] = { "J1", "J2", "J3", "J4", "J5", "J6" };
+  for (int i = 0; i < TM_NMOTORS; i++) {
+    long v;
+    if (tm_parse_long(argv[i], INT16_MIN, INT16_MAX, &v) < 0)
+      return bad_arg(names[i], argv[i], "an integer in -32768..32767");
+    k[i] = (int32_t)v;
+  }
   return 0;
 }
 
@@ -98,6 +115,8 @@ static int run_program(calc *c, calc_result *r)
     return 1;
   }
   r->outcome = pr.status == TM_PROTO_OK ? CALC_OK : CALC_STOPPED;
+  r->fault = pr.fault;
+  r->moved = pr.moved;
   snprintf(r->reason, sizeof r->reason, "%s", pr.why);
   r->known = 1;
   memcpy(r->reg, pr.reg, sizeof r->reg);
@@ -114,10 +133,13 @@ int main(int argc, char **argv)
   calc *c;
 
   for (; i < argc && strncmp(argv[i], "--", 2) == 0; i += 2) {
+    long v;
     if (i + 1 >= argc) return usage();
     if (strcmp(argv[i], "--port") == 0) port = argv[i + 1];
-    else if (strcmp(argv[i], "--speed") == 0) speed = atoi(argv[i + 1]);
-    else return usage();
+    else if (strcmp(argv[i], "--speed") != 0) return usage();
+    else if (tm_parse_long(argv[i + 1], 0, CALC_SPEED_MAX, &v) < 0)
+      return bad_arg("--speed", argv[i + 1], "an integer in 0..15");
+    else speed = (int)v;
   }
   if (i >= argc) return usage();
   const char *cmd = argv[i++];
@@ -127,17 +149,17 @@ int main(int argc, char **argv)
     tm_pose p;
     int32_t k[TM_NMOTORS];
     const char *why;
-    if (nargs != 6 || get_pose(argv + i, &p) < 0) return usage();
+    if (nargs != 6) return usage();
+    if ((rc = get_pose(argv + i, &p)) != 0) return rc;
     if (calc_ik(&p, k, &why) < 0) { printf("rejected: %s\n", why); return 1; }
     printf("%d %d %d %d %d %d\n", k[0], k[1], k[2], k[3], k[4], k[5]);
     return 0;
   }
   if (strcmp(cmd, "fk") == 0) {
-    double v[6];
     int32_t k[TM_NMOTORS];
     tm_pose p;
-    if (nargs != 6 || get_doubles(argv + i, 6, v) < 0) return usage();
-    for (int m = 0; m < TM_NMOTORS; m++) k[m] = (int32_t)v[m];
+    if (nargs != 6) return usage();
+    if ((rc = get_counts(argv + i, k)) != 0) return rc;
     calc_fk(k, &p);
     printf("%.4f %.4f %.4f %.4f %.4f %.4f\n", p.x, p.y, p.z, p.pitch, p.roll, p.grip);
     return 0;
@@ -153,7 +175,7 @@ int main(int argc, char **argv)
   if (strcmp(cmd, "move") == 0) {            /* range check before connecting */
     tm_pose p;
     const char *why;
-    if (get_pose(argv + i, &p) < 0) return usage();
+    if ((rc = get_pose(argv + i, &p)) != 0) return rc;
     if ((why = calc_check(&p)) != NULL) { printf("rejected: %s\n", why); return 1; }
   }
   if ((c = calc_connect(port, err, sizeof err)) == NULL) {

@@ -10,14 +10,18 @@
 **   calc_fk(+Counts, -Point)
 **   calc_connect(+Port, -Result)              ok | error(Message)
 **   calc_disconnect, calc_connected, calc_lost
-**   calc_move(+To, +Speed, -Outcome)          ok | rejected(R) | stopped(P) | lost(R)
-**   calc_close(-Outcome)                      ok | stopped(P) | lost(R)
+**   calc_move(+To, +Speed, -Outcome)          ok | rejected(R) | stopped(P, F) | lost(F)
+**   calc_close(-Outcome)                      ok | stopped(P, F) | lost(F)
 **   calc_read(-Result, -Counts)               p/6 and list, or error(Msg) and []
 **   calc_reset(-Result)                       ok | error(Message)
 **
-** One connection per process (the thesis's CALC drove one arm).  Points are
-** p/6 of numbers; poses that come back are rounded to 0.0001 so that the
-** planner prints 8.0 rather than 7.99999998.
+** F, the fault, is fault(Kind, Moved, Text): Kind an atom (joint_limit,
+** stop_key, garbled, timeout, noise, duplicate, hangup, restart,
+** line_error, not_connected), Moved how far the arm got (none, part, all,
+** unknown; always unknown in lost/1), Text the message, the fault's
+** words first.  One connection per process (the thesis's CALC drove one
+** arm).  Points are p/6 of numbers; poses that come back are rounded to
+** 0.0001 so that the planner prints 8.0 rather than 7.99999998.
 */
 #include <math.h>
 #include <string.h>
@@ -69,17 +73,26 @@ static int unify_tagged(term_t t, const char *tag, const char *msg)
   return PL_unify_term(t, PL_FUNCTOR_CHARS, tag, 1, PL_CHARS, msg);
 }
 
+/* fault(Kind, Moved, Text) */
+static int unify_fault(term_t t, const char *kind, const char *moved, const char *text)
+{
+  return PL_unify_term(t, PL_FUNCTOR_CHARS, "fault", 3, PL_CHARS, kind, PL_CHARS, moved,
+                       PL_CHARS, text);
+}
+
 static int unify_outcome(term_t t, const calc_result *r)
 {
+  term_t f = PL_new_term_ref(), p = PL_new_term_ref();
   switch (r->outcome) {
   case CALC_OK:       return PL_unify_atom_chars(t, "ok");
   case CALC_REJECTED: return unify_tagged(t, "rejected", r->reason);
-  case CALC_LOST:     return unify_tagged(t, "lost", r->reason);
-  case CALC_STOPPED: {
-    term_t p = PL_new_term_ref();
+  case CALC_LOST:
+    return unify_fault(f, tm_fault_name(r->fault), "unknown", r->reason) &&
+           PL_unify_term(t, PL_FUNCTOR_CHARS, "lost", 1, PL_TERM, f);
+  case CALC_STOPPED:
     return unify_pose(p, &r->actual) &&
-           PL_unify_term(t, PL_FUNCTOR_CHARS, "stopped", 1, PL_TERM, p);
-  }
+           unify_fault(f, tm_fault_name(r->fault), tm_moved_name(r->moved), r->reason) &&
+           PL_unify_term(t, PL_FUNCTOR_CHARS, "stopped", 2, PL_TERM, p, PL_TERM, f);
   }
   return FALSE;
 }
@@ -87,6 +100,14 @@ static int unify_outcome(term_t t, const calc_result *r)
 static int not_connected(term_t result)
 {
   return unify_tagged(result, "error", "not connected to a TeachMover");
+}
+
+/* lost(fault(not_connected, unknown, 'not connected to a TeachMover')) */
+static int lost_unconnected(term_t outcome)
+{
+  term_t f = PL_new_term_ref();
+  return unify_fault(f, "not_connected", "unknown", "not connected to a TeachMover") &&
+         PL_unify_term(outcome, PL_FUNCTOR_CHARS, "lost", 1, PL_TERM, f);
 }
 
 static foreign_t pl_check(term_t point, term_t verdict)
@@ -116,6 +137,7 @@ static foreign_t pl_fk(term_t counts, term_t point)
   for (int i = 0; i < TM_NMOTORS; i++) {
     int v;
     if (!PL_get_list_ex(l, h, l) || !PL_get_integer_ex(h, &v)) return FALSE;
+    if (v < INT16_MIN || v > INT16_MAX) return PL_domain_error("16-bit motor count", h);
     c[i] = v;
   }
   if (!PL_get_nil_ex(l)) return FALSE;
@@ -159,8 +181,7 @@ static foreign_t pl_move(term_t to, term_t speed, term_t outcome)
   if (conn == NULL) {
     /* still range-check first: a rejected point is rejected offline too */
     const char *why = calc_check(&p);
-    return unify_tagged(outcome, why ? "rejected" : "lost",
-                        why ? why : "not connected to a TeachMover");
+    return why ? unify_tagged(outcome, "rejected", why) : lost_unconnected(outcome);
   }
   calc_move(conn, &p, s, &r);
   return unify_outcome(outcome, &r);
@@ -169,7 +190,7 @@ static foreign_t pl_move(term_t to, term_t speed, term_t outcome)
 static foreign_t pl_close(term_t outcome)
 {
   calc_result r;
-  if (conn == NULL) return unify_tagged(outcome, "lost", "not connected to a TeachMover");
+  if (conn == NULL) return lost_unconnected(outcome);
   calc_close_grip(conn, &r);
   return unify_outcome(outcome, &r);
 }

@@ -4,7 +4,8 @@
 ** The input is split in two at its first NUL.  The first part is what the
 ** "arm" says: it is fed through the fake link, in random-sized pieces, to a
 ** host session running @READ, @STEP, @CLOSE and @QDUMP, which must never
-** crash, hang or send a move twice.  The second part is a stream of host
+** crash, hang or send a move twice (it may send it not at all: a move is
+** not sent over stray bytes), and whose "ok" always comes with registers.  The second part is a stream of host
 ** commands for the simulated controller (tmsim_arm), line by line, whose
 ** moves are run to the end.
 */
@@ -43,7 +44,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   tm_link_fake_reply(tm_proto_link(p), 1, reply);
   tm_proto_read(p, reg, NULL);
   tm_proto_step(p, 221, j, -1, &r);
-  if (count_steps(tm_link_fake_sent(tm_proto_link(p))) != 1) abort();
+  if (count_steps(tm_link_fake_sent(tm_proto_link(p))) > 1) abort();
+  if (r.status == TM_PROTO_OK && !r.reg_known) abort();
+  if (r.status != TM_PROTO_OK && r.status != TM_PROTO_LOST && !r.reg_known) abort();
   tm_proto_close_grip(p, &r);
   tm_proto_qdump(p, prog);
   tm_proto_close(p);

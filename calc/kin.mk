@@ -11,6 +11,10 @@ KIN_LIBS    := -lm
 KIN_CHECK   := $(shell pkg-config --cflags --libs check 2>/dev/null || echo -lcheck_pic -lsubunit -lrt -lm -pthread)
 KIN_FUZZCC  ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
 KIN_FUZZTIME ?= 30
+# A sanitizer report stops the fuzzer (a crash it keeps), not a line it
+# prints and runs on past.
+KIN_FUZZFLAGS := -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
+                 -fno-sanitize-recover=all
 KIN_HDR     := tm_kin.h
 KIN_LIB     := libtmkin.a
 KIN_LIBSAN  := libtmkin-san.a
@@ -40,9 +44,8 @@ test_kin_san: test_kin.c $(KIN_LIBSAN) $(KIN_HDR)
 bench_kin: bench_kin.c $(KIN_LIB) $(KIN_HDR)
 	$(CC) $(KIN_CFLAGS) -o $@ bench_kin.c $(KIN_LIB) $(KIN_LIBS)
 
-fuzz_kin: fuzz_kin.c tm_kin.c $(KIN_HDR)
-	$(KIN_FUZZCC) -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
-	  -o $@ fuzz_kin.c tm_kin.c $(KIN_LIBS)
+fuzz_kin: fuzz_kin.c tm_kin.c $(KIN_HDR) kin.mk
+	$(KIN_FUZZCC) $(KIN_FUZZFLAGS) -o $@ fuzz_kin.c tm_kin.c $(KIN_LIBS)
 
 # Both builds run; the status is the worse of the two.
 kin-test: test_kin test_kin_san

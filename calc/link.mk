@@ -96,9 +96,12 @@ link-bench: bench_link tmsim
 
 LINK_FUZZCC ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
 LINK_FUZZTIME ?= 30
+# -fno-sanitize-recover=all: undefined behaviour stops the run as a crash.
+LINK_FUZZFLAGS := -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
+                  -fno-sanitize-recover=all
 
-fuzz_link: fuzz_link.c tmsim_arm.c $(LINK_CORE_SRC) $(LINK_CORE_HDR) tm_kin.c
-	$(LINK_FUZZCC) -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
+fuzz_link: fuzz_link.c tmsim_arm.c tmsim_arm.h $(LINK_CORE_SRC) $(LINK_CORE_HDR) tm_kin.c link.mk
+	$(LINK_FUZZCC) $(LINK_FUZZFLAGS) \
 	  -o $@ fuzz_link.c tmsim_arm.c $(LINK_CORE_SRC) tm_kin.c $(LINK_LIBS)
 
 link-fuzz: fuzz_link

@@ -1,10 +1,13 @@
 /*
 ** test_proto.c: cmocka tests of the TeachMover protocol against the fake link.
 **
-** Every reply code, timeouts, garbage, short reads, an unplugged cable and
-** a late reply, plus the pure formatting/parsing/packing functions.  The
-** rule under test above all: a move is sent exactly once, and whatever goes
-** wrong the caller learns the registers from @READ or that they are unknown.
+** Every reply code, timeouts, garbage, partial and split replies, short
+** reads, duplicated replies, line noise, a controller restart, an
+** unplugged cable and a late reply, plus the pure formatting, parsing,
+** packing and number-parsing functions.  The rules under test above all: a
+** move is sent exactly once, a "done" is checked by @READ, and whatever
+** goes wrong the caller learns which fault it was and the registers from
+** @READ, or that they are unknown.
 */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -18,6 +21,10 @@
 #include "tm_proto.h"
 
 static const int32_t MOVE[TM_NMOTORS] = { 0, -1095, -524, 0, 0, -524 };
+/* The setup's registers plus MOVE: the @READ that confirms a "done". */
+#define AT_TARGET "1\r10,-1075,-494,40,50,-464,0\r"
+/* Where the setup's arm is after about 320 half-steps of MOVE. */
+#define PART_WAY "1\r10,-300,-123,40,50,-93,1792\r"
 
 static int count(const char *hay, const char *needle)
 {
@@ -76,6 +83,41 @@ static void parse_ints(void **state)
   assert_int_equal(tm_proto_parse_status("OK"), -1);
 }
 
+static void strict_numbers(void **state)
+{
+  double d = 7;
+  long v = 7;
+  (void)state;
+  assert_int_equal(tm_parse_double("1.5", 0, 3, &d), 0);
+  assert_true(d == 1.5);
+  assert_int_equal(tm_parse_double("-0.25e1", -3, 3, &d), 0);
+  assert_true(d == -2.5);
+  const char *bad_d[] = { "", " 1", "1 ", "1x", "abc", "nan", "inf", "-inf", "1e400", "4", "0x", NULL };
+  for (int i = 0; bad_d[i]; i++) assert_int_equal(tm_parse_double(bad_d[i], 0, 3, &d), -1);
+  assert_true(d == -2.5);                        /* untouched */
+  assert_int_equal(tm_parse_long("15", 0, 15, &v), 0);
+  assert_int_equal(v, 15);
+  assert_int_equal(tm_parse_long("-32768", INT16_MIN, INT16_MAX, &v), 0);
+  const char *bad_l[] = { "", "16", "-1", "1.0", "1e20", "abc", " 3", "3 ", "0x3",
+                          "99999999999999999999", NULL };
+  for (int i = 0; bad_l[i]; i++) assert_int_equal(tm_parse_long(bad_l[i], 0, 15, &v), -1);
+  assert_int_equal(tm_parse_long(NULL, 0, 15, &v), -1);
+  assert_int_equal(v, -32768);
+}
+
+static void fault_names(void **state)
+{
+  (void)state;
+  assert_string_equal(tm_fault_name(TM_FAULT_LIMIT), "joint_limit");
+  assert_string_equal(tm_fault_str(TM_FAULT_LIMIT), "joint limit");
+  assert_string_equal(tm_fault_name(TM_FAULT_STOP_KEY), "stop_key");
+  assert_string_equal(tm_fault_str(TM_FAULT_HANGUP), "line closed");
+  assert_string_equal(tm_fault_name(TM_FAULT_RESTART), "restart");
+  assert_string_equal(tm_fault_name((tm_fault)99), "unknown");
+  assert_string_equal(tm_moved_name(TM_MOVED_NONE), "none");
+  assert_string_equal(tm_moved_name(TM_MOVED_OFF), "off");
+}
+
 static void pack_words(void **state)
 {
   /* Appendix E step 1 and docs/teachmover.md §4's example. */
@@ -108,6 +150,30 @@ static void timing_model(void **state)
   assert_int_equal(tm_proto_step_timeout_ms(0, none, 1.0), TM_REPLY_MS);
   /* slower speed, longer wait */
   assert_true(tm_proto_step_timeout_ms(100, j, 1.0) > tm_proto_step_timeout_ms(200, j, 1.0));
+  assert_int_equal(tm_proto_motion_timeout_ms(240, j, 0.1, 150), 300 + 150);
+  assert_int_equal(tm_proto_motion_timeout_ms(240, j, 1e300, 150), 3600000);
+}
+
+static void short_reply_timeout(void **state)
+{
+  char err[256];
+  tm_proto *p = tm_proto_open("fake:quick", err, sizeof err);
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  (void)state;
+  tm_proto_set_reply_ms(p, 150);
+  tm_proto_set_reply_ms(p, 0);                   /* ignored */
+  tm_proto_set_timeout_scale(p, 0.1);
+  tm_link_fake_reply(l, 1, "1\r10,20,30,40,50,60,0\r");
+  assert_int_equal(tm_proto_read(p, NULL, NULL), 0);
+  assert_in_range(tm_link_fake_max_timeout(l), 100, 150);
+  tm_link_fake_timeout(l, 2);
+  assert_int_equal(tm_proto_step(p, 240, MOVE, -1, &r), TM_PROTO_LOST);
+  /* 1095 half-steps at 2 ms x 1.5 x 0.1 + 150 ms, then @READ: 150 ms */
+  assert_in_range(tm_link_fake_max_timeout(l), 450, 479);
+  assert_in_range(tm_link_fake_last_timeout(l), 100, 150);
+  assert_non_null(strstr(r.why, "; position unknown: timeout (no reply to @READ within 150 ms)"));
+  tm_proto_close(p);
 }
 
 /* ---- @STEP replies ----------------------------------------------------- */
@@ -119,14 +185,18 @@ static void step_reply_1(void **state)
   tm_proto_result r;
   int32_t reg[TM_NMOTORS];
   tm_link_fake_reply(l, 2, "1\r");
+  tm_link_fake_reply(l, 3, AT_TARGET);
   assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_OK);
   assert_int_equal(r.reply, 1);
+  assert_int_equal(r.fault, TM_FAULT_NONE);
+  assert_int_equal(r.moved, TM_MOVED_ALL);
   assert_true(r.reg_known);
   assert_int_equal(r.reg[1], 20 - 1095);
   assert_int_equal(r.reg[5], 60 - 524);
   assert_true(tm_proto_registers(p, reg));
   assert_int_equal(reg[2], 30 - 524);
-  assert_string_equal(tm_link_fake_sent(l), "@READ\r@STEP 221,0,-1095,-524,0,0,-524\r");
+  /* the "done" is checked with a @READ */
+  assert_string_equal(tm_link_fake_sent(l), "@READ\r@STEP 221,0,-1095,-524,0,0,-524\r@READ\r");
   /* the wait scaled with the move: 1095 half-steps at 221 */
   assert_in_range(tm_link_fake_max_timeout(l), tm_proto_step_timeout_ms(221, MOVE, 1.0) - 50,
                   tm_proto_step_timeout_ms(221, MOVE, 1.0));
@@ -138,9 +208,11 @@ static void step_reply_2_stop_key(void **state)
   tm_link *l = tm_proto_link(p);
   tm_proto_result r;
   tm_link_fake_reply(l, 2, "2\r");
-  tm_link_fake_reply(l, 3, "1\r10,-300,-100,40,50,-100,1792\r");
+  tm_link_fake_reply(l, 3, PART_WAY);
   assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_STOPPED);
   assert_int_equal(r.reply, 2);
+  assert_int_equal(r.fault, TM_FAULT_STOP_KEY);
+  assert_int_equal(r.moved, TM_MOVED_PART);
   assert_true(r.reg_known);
   assert_int_equal(r.reg[1], -300);
   assert_non_null(strstr(r.why, "STOP key"));
@@ -154,11 +226,20 @@ static void step_reply_0_refused(void **state)
   tm_link *l = tm_proto_link(p);
   tm_proto_result r;
   tm_link_fake_reply(l, 2, "0\r");
-  tm_link_fake_reply(l, 3, "1\r10,-500,30,40,50,60,0\r");
+  tm_link_fake_reply(l, 3, "1\r10,-500,-219,40,50,-189,0\r");
   assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_REFUSED);
   assert_int_equal(r.reply, 0);
+  assert_int_equal(r.fault, TM_FAULT_LIMIT);
+  assert_int_equal(r.moved, TM_MOVED_PART);
+  assert_string_equal(r.why, "joint limit (the controller cut the move short)");
   assert_int_equal(r.reg[1], -500);
   assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
+  /* refused outright: the registers did not change */
+  tm_link_fake_reply(l, 4, "0\r");
+  tm_link_fake_reply(l, 5, "1\r10,-500,-219,40,50,-189,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_REFUSED);
+  assert_int_equal(r.moved, TM_MOVED_NONE);
+  assert_string_equal(r.why, "joint limit (the controller refused the move)");
 }
 
 static void step_timeout_reread(void **state)
@@ -168,11 +249,12 @@ static void step_timeout_reread(void **state)
   tm_proto_result r;
   tm_link_fake_timeout(l, 2);
   tm_link_fake_reply(l, 3, "1\r11,21,31,41,51,61,0\r");
-  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
   assert_int_equal(r.reply, -1);
+  assert_int_equal(r.fault, TM_FAULT_TIMEOUT);
   assert_true(r.reg_known);
   assert_int_equal(r.reg[0], 11);
-  assert_non_null(strstr(r.why, "no reply"));
+  assert_non_null(strstr(r.why, "timeout (no reply to @STEP within"));
   assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
 }
 
@@ -187,6 +269,7 @@ static void step_timeout_then_lost(void **state)
   assert_false(r.reg_known);
   assert_false(tm_proto_registers(p, reg));
   assert_non_null(strstr(r.why, "position unknown"));
+  assert_int_equal(r.fault, TM_FAULT_TIMEOUT);
   assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
 }
 
@@ -196,10 +279,153 @@ static void step_garbage(void **state)
   tm_link *l = tm_proto_link(p);
   tm_proto_result r;
   tm_link_fake_reply(l, 2, "\x7f?E\r");
-  tm_link_fake_reply(l, 3, "1\r1,2,3,4,5,6,0\r");
-  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
-  assert_non_null(strstr(r.why, "garbled"));
-  assert_int_equal(r.reg[5], 6);
+  tm_link_fake_reply(l, 3, "1\r10,20,30,40,50,60,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_GARBLED);
+  assert_int_equal(r.moved, TM_MOVED_NONE);
+  assert_string_equal(r.why, "garbled reply (\"\\x7f?E\" in reply to @STEP)");
+  assert_int_equal(r.reg[5], 60);
+}
+
+static void step_control_bytes_are_garbage(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\x01\r");           /* not a "1" */
+  tm_link_fake_reply(l, 3, AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_GARBLED);
+  assert_int_equal(r.moved, TM_MOVED_ALL);
+}
+
+static void step_partial_reply(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1");                  /* and then nothing: no CR */
+  tm_link_fake_reply(l, 3, AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_GARBLED);
+  assert_non_null(strstr(r.why, "partial reply \"1\" to @STEP, no CR within"));
+  assert_int_equal(r.moved, TM_MOVED_ALL);
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
+}
+
+/* Two replies to one @STEP, in one piece: the model must not take the
+** second for the next move's "done". */
+static void step_duplicated_reply(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\r1\r");
+  tm_link_fake_reply(l, 3, AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_DUPLICATE);
+  assert_int_equal(r.moved, TM_MOVED_ALL);
+  assert_true(r.reg_known);
+  assert_int_equal(r.reg[1], 20 - 1095);
+  assert_non_null(strstr(r.why, "duplicated reply (1 stray reply \"1\\x0d\" after the reply to @STEP)"));
+  /* the next move starts from a quiet line and is answered on its own */
+  tm_link_fake_reply(l, 4, "1\r");
+  tm_link_fake_reply(l, 5, "1\r10,-2170,-1018,40,50,-988,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_OK);
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 2);
+}
+
+/* The second reply comes late, behind the @READ that checks the first. */
+static void step_late_duplicate(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\r");
+  tm_link_fake_reply(l, 3, "1\r" AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_DUPLICATE);
+  assert_non_null(strstr(r.why, "2 replies to one @STEP"));
+  assert_int_equal(r.reg[1], 20 - 1095);
+}
+
+/* A "done" before the arm got there: the registers say it is part way. */
+static void step_early_done(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  int32_t reg[TM_NMOTORS];
+  tm_link_fake_reply(l, 2, "1\r");
+  tm_link_fake_reply(l, 3, PART_WAY);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_DUPLICATE);
+  assert_int_equal(r.moved, TM_MOVED_PART);
+  assert_non_null(strstr(r.why, "before the arm had finished"));
+  /* the check may wait out the move: an arm that said "done" early answers late */
+  assert_true(tm_link_fake_last_timeout(l) > TM_REPLY_MS);
+  assert_true(tm_proto_registers(p, reg));
+  assert_int_equal(reg[1], -300);               /* where it is, not the target */
+}
+
+static void step_noise_after_reply(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\r\x15\xfe\x80");
+  tm_link_fake_reply(l, 3, AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_non_null(strstr(r.why, "line noise (3 stray bytes \"\\x15\\xfe\\x80\""));
+  assert_int_equal(r.reg[1], 20 - 1095);
+}
+
+/* Bytes waiting while no command is outstanding: the move is not sent. */
+static void step_not_sent_over_noise(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 1, "\x15\xfe");         /* readable now */
+  tm_link_fake_reply(l, 2, "1\r10,20,30,40,50,60,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_int_equal(r.moved, TM_MOVED_NONE);
+  assert_non_null(strstr(r.why, "with no command outstanding; @STEP not sent"));
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 0);
+  /* a stray status line is a duplicated reply, and stops the move too */
+  tm_link_fake_reply(l, 2, "1\r");
+  tm_link_fake_reply(l, 3, "1\r10,20,30,40,50,60,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_DUPLICATE);
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 0);
+  /* and so does any other command */
+  tm_link_fake_reply(l, 3, "2\r");
+  assert_int_equal(tm_proto_reset(p), -1);
+  assert_int_equal(tm_proto_fault(p), TM_FAULT_DUPLICATE);
+}
+
+/* No reply, and the registers read back as zero: the controller restarted. */
+static void step_controller_restart(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_timeout(l, 2);
+  tm_link_fake_reply(l, 3, "1\r0,0,0,0,0,0,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_RESTART);
+  assert_int_equal(r.moved, TM_MOVED_OFF);
+  assert_non_null(strstr(r.why, "controller restart (the registers read back as zero"));
+  assert_int_equal(r.reg[1], 0);
+  /* restarted while idle: the "done" is honest, the registers are not */
+  tm_link_fake_reply(l, 4, "1\r");
+  tm_link_fake_reply(l, 5, "1\r0,-1095,-524,0,0,-524,0\r");
+  int32_t back[TM_NMOTORS] = { 0, 1095, 524, 0, 0, 524 };
+  assert_int_equal(tm_proto_step(p, 221, back, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_RESTART);
+  assert_non_null(strstr(r.why, "off the path of @STEP"));
 }
 
 static void step_overlong_garbage(void **state)
@@ -222,9 +448,9 @@ static void step_short_reads(void **state)
   tm_proto_result r;
   tm_link_fake_max_read(l, 1);
   tm_link_fake_reply(l, 2, "2\r");
-  tm_link_fake_reply(l, 3, "1\r-1,-2,-3,-4,-5,-6,0\r");
+  tm_link_fake_reply(l, 3, PART_WAY);
   assert_int_equal(tm_proto_step(p, 100, MOVE, 3, &r), TM_PROTO_STOPPED);
-  assert_int_equal(r.reg[3], -4);
+  assert_int_equal(r.reg[2], -123);
   assert_non_null(strstr(tm_link_fake_sent(l), "@STEP 100,0,-1095,-524,0,0,-524,3\r"));
 }
 
@@ -236,6 +462,9 @@ static void step_split_reply_lf(void **state)
   tm_link_fake_reply(l, 2, "\r\n");
   tm_link_fake_reply(l, 2, "1");
   tm_link_fake_reply(l, 2, "\r");
+  tm_link_fake_reply(l, 3, "1\r");
+  tm_link_fake_reply(l, 3, "10,-1075,-494,");
+  tm_link_fake_reply(l, 3, "40,50,-464,0\r\n");
   assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_OK);
 }
 
@@ -246,7 +475,8 @@ static void step_unplugged(void **state)
   tm_proto_result r;
   tm_link_fake_unplug(l, 2);
   assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_LOST);
-  assert_non_null(strstr(r.why, "hangup"));
+  assert_int_equal(r.fault, TM_FAULT_HANGUP);
+  assert_string_equal(r.why, "line closed (arm: port closed (hangup)); position unknown");
   assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
 }
 
@@ -258,7 +488,9 @@ static void step_write_fails(void **state)
   tm_link_fake_fail_write(l, 2);
   tm_link_fake_reply(l, 2, "1\r10,20,30,40,50,60,0\r");
   /* the @STEP never left; @READ (write 2 again) is tried and answers */
-  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_LINE);
+  assert_int_equal(r.moved, TM_MOVED_NONE);
   assert_true(r.reg_known);
   assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 0);
 }
@@ -270,9 +502,11 @@ static void step_late_reply_before_read(void **state)
   tm_proto_result r;
   tm_link_fake_timeout(l, 2);
   /* the arm answers the move late, then the @READ */
-  tm_link_fake_reply(l, 3, "1\r1\r5,5,5,5,5,5,0\r");
-  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_NOREPLY);
-  assert_int_equal(r.reg[0], 5);
+  tm_link_fake_reply(l, 3, "1\r" AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_TIMEOUT);
+  assert_int_equal(r.moved, TM_MOVED_ALL);
+  assert_int_equal(r.reg[1], -1075);
 }
 
 static void step_unknown_registers(void **state)
@@ -373,7 +607,7 @@ static void qwrite_qdump(void **state)
   assert_memory_equal(prog[1], w, sizeof w);
   tm_link_fake_reply(l, 5, "1\r0,0,0,0,0,0,0,0\r1,0,0,0,0,0,0\r");   /* short step */
   assert_int_equal(tm_proto_qdump(p, prog), -1);
-  assert_non_null(strstr(tm_proto_error(p), "garbled step 1"));
+  assert_non_null(strstr(tm_proto_error(p), "garbled reply (step 1 of @QDUMP"));
   tm_link_fake_reply(l, 6, "1\r0,0,0,0,0,0,0,0\r");                  /* stops early */
   assert_int_equal(tm_proto_qdump(p, prog), -1);
   assert_non_null(strstr(tm_proto_error(p), "no step 1"));
@@ -400,6 +634,8 @@ int main(void)
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(format_step),
     cmocka_unit_test(parse_ints),
+    cmocka_unit_test(strict_numbers),
+    cmocka_unit_test(fault_names),
     cmocka_unit_test(pack_words),
     cmocka_unit_test(timing_model),
     cmocka_unit_test_setup_teardown(step_reply_1, setup, teardown),
@@ -408,6 +644,15 @@ int main(void)
     cmocka_unit_test_setup_teardown(step_timeout_reread, setup, teardown),
     cmocka_unit_test_setup_teardown(step_timeout_then_lost, setup, teardown),
     cmocka_unit_test_setup_teardown(step_garbage, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_control_bytes_are_garbage, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_partial_reply, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_duplicated_reply, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_late_duplicate, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_early_done, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_noise_after_reply, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_not_sent_over_noise, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_controller_restart, setup, teardown),
+    cmocka_unit_test(short_reply_timeout),
     cmocka_unit_test_setup_teardown(step_overlong_garbage, setup, teardown),
     cmocka_unit_test_setup_teardown(step_short_reads, setup, teardown),
     cmocka_unit_test_setup_teardown(step_split_reply_lf, setup, teardown),

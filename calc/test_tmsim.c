@@ -86,6 +86,30 @@ static void limit_stops_at_the_limit(void **state)
   assert_string_equal(cmd("@STEP 240,100,0,0,0,0,0"), "1\r");
 }
 
+static void injected_cut(void **state)
+{
+  (void)state;
+  /* a joint limit half way: reply 0, half the move done */
+  tmsim_arm_command(&arm, "@STEP 240,400,0,0,0,0,0", reply, sizeof reply, &m);
+  tmsim_arm_cut(&m, -1, 0);
+  while (tmsim_arm_advance(&arm, &m, 1000.0)) {}
+  assert_int_equal(m.result, 0);
+  assert_int_equal(arm.reg[0], 200);
+  /* the STOP key after 100 half-steps: reply 2, key 7 */
+  tmsim_arm_command(&arm, "@STEP 240,-400,0,0,0,0,0", reply, sizeof reply, &m);
+  tmsim_arm_cut(&m, 100, 2);
+  while (tmsim_arm_advance(&arm, &m, 1000.0)) {}
+  assert_int_equal(m.result, 2);
+  assert_int_equal(arm.reg[0], 100);
+  assert_int_equal(arm.last_key, 7);
+  /* refused outright: K = 0 */
+  tmsim_arm_command(&arm, "@STEP 240,10,0,0,0,0,0", reply, sizeof reply, &m);
+  tmsim_arm_cut(&m, 0, 0);
+  while (tmsim_arm_advance(&arm, &m, 1000.0)) {}
+  assert_int_equal(m.result, 0);
+  assert_int_equal(arm.reg[0], 100);
+}
+
 static void close_meets_object(void **state)
 {
   long open3 = (long)(3.0 * tm_default_consts()->c[5]);
@@ -139,6 +163,10 @@ static void commands_and_errors(void **state)
   assert_string_equal(cmd("@STEP 1,2"), "0\r");
   assert_string_equal(cmd("@STEP 240,1,2,3,4,5,99999"), "0\r");
   assert_string_equal(cmd("@STEP 240,x,2,3,4,5,6"), "0\r");
+  assert_string_equal(cmd("@STEP 241,0,0,0,0,0,0"), "0\r");          /* speed 0..240 */
+  assert_string_equal(cmd("@STEP 4294967536,0,0,0,0,0,0"), "0\r");   /* not 240 mod 2^32 */
+  assert_string_equal(cmd("@RUN 4294967296"), "0\r");                /* not step 0 */
+  assert_string_equal(cmd("@RUN 1,2"), "0\r");
   assert_string_equal(cmd("@FOO"), "0\r");
   assert_string_equal(cmd("#READ"), "");                       /* another arm's */
   assert_string_equal(cmd(""), "");
@@ -164,6 +192,7 @@ int main(void)
     cmocka_unit_test_setup(step_takes_arm_time, setup),
     cmocka_unit_test_setup(stop_key_keeps_partial, setup),
     cmocka_unit_test_setup(limit_stops_at_the_limit, setup),
+    cmocka_unit_test_setup(injected_cut, setup),
     cmocka_unit_test_setup(close_meets_object, setup),
     cmocka_unit_test_setup(program_memory, setup),
     cmocka_unit_test_setup(run_can_be_stopped, setup),

@@ -73,6 +73,14 @@ int tm_link_fail(tm_link *l, const char *fmt, ...)
   va_start(ap, fmt);
   vsnprintf(l->err, sizeof l->err, fmt, ap);
   va_end(ap);
+  l->hangup = 0;
+  return -1;
+}
+
+int tm_link_hangup(tm_link *l)
+{
+  tm_link_fail(l, "%s: port closed (hangup)", l->name);
+  l->hangup = 1;
   return -1;
 }
 
@@ -101,4 +109,9 @@ void tm_link_close(tm_link *l)
 const char *tm_link_error(const tm_link *l)
 {
   return l->err[0] ? l->err : "no error";
+}
+
+int tm_link_hung_up(const tm_link *l)
+{
+  return l->hangup;
 }

@@ -19,7 +19,10 @@
 ** Reads return as soon as any byte is there, so the protocol layer above can
 ** assemble CR-terminated lines across short reads; every read and write has
 ** a timeout.  Errors: each call returns -1 and leaves one message in the
-** link (tm_link_error), which is the single error path of this layer.
+** link (tm_link_error), which is the single error path of this layer; a
+** hangup (the line closed: far end of a pty gone, adapter unplugged) is
+** recorded with tm_link_hangup instead, so that tm_link_hung_up tells the
+** protocol "line closed" from any other error.
 */
 #ifndef tm_link_h
 #define tm_link_h
@@ -46,6 +49,7 @@ struct tm_link {
   void *impl;                  /* its private state */
   char name[128];              /* the port name as given */
   char err[TM_LINK_ERRLEN];    /* last error message */
+  int hangup;                  /* 1 if the last error was a hangup */
 };
 
 /* Open the port NAME; on failure NULL and a message in ERR. */
@@ -59,10 +63,14 @@ int  tm_link_read(tm_link *l, char *buf, size_t n, int timeout_ms);
 int  tm_link_flush_input(tm_link *l);
 void tm_link_close(tm_link *l);
 const char *tm_link_error(const tm_link *l);
+/* 1 if the last error was a hangup (the line is closed). */
+int tm_link_hung_up(const tm_link *l);
 
 /* For implementations: record a printf-style message, return -1. */
 int tm_link_fail(tm_link *l, const char *fmt, ...)
   __attribute__((format(printf, 2, 3)));
+/* For implementations: the line closed ("NAME: port closed (hangup)"), -1. */
+int tm_link_hangup(tm_link *l);
 
 /* Constructors of the three implementations (used by tm_link_open). */
 tm_link *tm_link_sp_open(const char *path, char *err, size_t errlen);

@@ -137,7 +137,7 @@ static int fake_write(tm_link *l, const char *buf, size_t n, int timeout_ms)
   }
   for (fake_event *e = f->head; e; e = e->next)
     if (e->type == EV_UNPLUG && e->after <= f->writes)
-      return tm_link_fail(l, "%s: port closed (hangup)", l->name);
+      return tm_link_hangup(l);
   char *s = realloc(f->sent, f->nsent + n + 1);
   if (s == NULL) abort();
   memcpy(s + f->nsent, buf, n);
@@ -158,7 +158,7 @@ static int fake_read(tm_link *l, char *buf, size_t n, int timeout_ms)
   if (e == NULL || e->after > f->writes) return 0;
   if (e->type == EV_TIMEOUT) { pop(f); return 0; }
   if (e->type == EV_UNPLUG)
-    return tm_link_fail(l, "%s: port closed (hangup)", l->name);
+    return tm_link_hangup(l);
   size_t left = strlen(e->bytes) - e->pos;
   if (f->max_read && n > f->max_read) n = f->max_read;
   if (n > left) n = left;

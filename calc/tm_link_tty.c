@@ -60,7 +60,7 @@ static int tty_write(tm_link *l, const char *buf, size_t n, int timeout_ms)
     if (r < 0) return tm_link_fail(l, "%s: poll: %s", l->name, strerror(errno));
     if (r == 0) return tm_link_fail(l, "%s: write timed out", l->name);
     if (p.revents & (POLLHUP | POLLERR | POLLNVAL))
-      return tm_link_fail(l, "%s: port closed (hangup)", l->name);
+      return tm_link_hangup(l);
     ssize_t w = write(fd, buf + done, n - done);
     if (w < 0 && (errno == EAGAIN || errno == EINTR)) continue;
     if (w < 0) return tm_link_fail(l, "%s: write: %s", l->name, strerror(errno));
@@ -84,7 +84,7 @@ static int tty_read(tm_link *l, char *buf, size_t n, int timeout_ms)
     if (got > 0) return (int)got;
     if (got < 0 && (errno == EAGAIN || errno == EINTR)) continue;
     if (got == 0 || errno == EIO || (p.revents & POLLHUP))
-      return tm_link_fail(l, "%s: port closed (hangup)", l->name);
+      return tm_link_hangup(l);
     return tm_link_fail(l, "%s: read: %s", l->name, strerror(errno));
   }
 }

@@ -97,6 +97,12 @@ int tmsim_arm_advance(tmsim_arm *a, tmsim_motion *m, double dt_ms)
   char why[96];
   m->t_ms += dt_ms;
   while (m->active) {
+    if (m->cut && m->k >= m->cut_k) {            /* injected: a STOP or a limit */
+      if (m->cut_result == 2) a->last_key = 7;
+      else snprintf(m->why, sizeof m->why, "injected limit after %ld half-steps", m->k);
+      finish(m, m->cut_result);
+      break;
+    }
     if (m->k == m->n) {                          /* segment complete */
       m->t_ms -= (double)m->n * m->period_ms;
       if (m->kind == TMSIM_MOVE_RUN && load_run_step(a, m, m->run_step + 1))
@@ -130,6 +136,13 @@ void tmsim_arm_stop(tmsim_arm *a, tmsim_motion *m)
   if (m->active) finish(m, 2);
 }
 
+void tmsim_arm_cut(tmsim_motion *m, long k, int result)
+{
+  m->cut = 1;
+  m->cut_k = k < 0 ? m->n / 2 : k > m->n ? m->n : k;
+  m->cut_result = result;
+}
+
 int tmsim_arm_motion_reply(const tmsim_motion *m, char *reply, size_t n)
 {
   return snprintf(reply, n, "%d\r", m->result);
@@ -148,6 +161,7 @@ static int cmd_step(tmsim_arm *a, const long *v, int nv, char *reply, size_t n,
 {
   int32_t d[TM_NMOTORS];
   if (nv != 7 && nv != 8) return say(reply, n, 0);
+  if (v[0] < 0 || v[0] > TM_SPEED_MAX) return say(reply, n, 0);
   for (int i = 0; i < TM_NMOTORS; i++) {
     if (v[1 + i] < -32768 || v[1 + i] > 32767) return say(reply, n, 0);
     d[i] = (int32_t)v[1 + i];
@@ -180,8 +194,8 @@ static int cmd_close(tmsim_arm *a, char *reply, size_t n, tmsim_motion *m)
 static int cmd_run(tmsim_arm *a, const long *v, int nv, char *reply, size_t n,
                    tmsim_motion *m)
 {
-  int start = nv >= 1 ? (int)v[0] : 0;
-  if (start < 0 || start >= TM_PROG_STEPS) return say(reply, n, 0);
+  if (nv > 1 || (nv == 1 && (v[0] < 0 || v[0] >= TM_PROG_STEPS))) return say(reply, n, 0);
+  int start = nv == 1 ? (int)v[0] : 0;
   memset(m, 0, sizeof *m);
   m->kind = TMSIM_MOVE_RUN;
   if (!load_run_step(a, m, start)) return say(reply, n, 1);

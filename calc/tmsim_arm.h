@@ -46,6 +46,9 @@ typedef struct tmsim_motion {
   int run_step;                 /* @RUN: program step being executed */
   int result;                   /* reply code once !active: 1, 2 or 0 */
   char why[96];                 /* reason for a reply 0 */
+  int cut;                      /* fault injection: end the segment early */
+  long cut_k;                   /* after this many half-steps of it */
+  int cut_result;               /* with this reply (2 STOP key, 0 joint limit) */
 } tmsim_motion;
 
 typedef struct tmsim_arm {
@@ -81,6 +84,11 @@ double tmsim_arm_next_ms(const tmsim_motion *m);
 
 /* The STOP key: end M where it is, reply 2. */
 void tmsim_arm_stop(tmsim_arm *a, tmsim_motion *m);
+
+/* Fault injection: end M's segment after K half-steps (K < 0: half of
+** it; more than it has: at its end) with reply RESULT, 2 as the STOP key
+** does, 0 as a joint limit does. */
+void tmsim_arm_cut(tmsim_motion *m, long k, int result);
 
 /* The reply line of a finished motion. */
 int tmsim_arm_motion_reply(const tmsim_motion *m, char *reply, size_t n);

@@ -380,22 +380,22 @@ outcome(stopped(Actual, fault(_, Moved, Why)), _, From, p(X,Y,Z,_,_,_)) :-
     %   is; Moved says how far it got, Why names the fault.
     arrive(move, Actual),
     held(H),
-    (   memberchk(Moved, [none, off]) -> true ; motion_notify(moved(From, Actual, H)) ),
+    (   Moved == none -> true ; motion_notify(moved(From, Actual, H)) ),
     Actual = p(AX,AY,AZ,_,_,_),
     (   Moved == none
     ->  fail_task("the arm did not move from ~w toward ~w: ~w", [[AX,AY,AZ], [X,Y,Z], Why])
     ;   Moved == all
     ->  fail_task("the arm reached ~w, but the move was not confirmed: ~w", [[X,Y,Z], Why])
-    ;   Moved == off
-    ->  fail_task("the arm's registers left the path of the move to ~w and now put it at ~w: ~w",
-                  [[X,Y,Z], [AX,AY,AZ], Why])
     ;   fail_task("the arm stopped at ~w before reaching ~w: ~w", [[AX,AY,AZ], [X,Y,Z], Why])
     ).
 outcome(interrupted, _, p(FX,FY,FZ,_,_,_), p(X,Y,Z,_,_,_)) :-
     fail_task("stopped by Ctrl-C at ~w, before the move to ~w", [[FX,FY,FZ], [X,Y,Z]]).
-outcome(lost(fault(_, _, Why)), _, _, _) :- !,
+outcome(lost(fault(Kind, _, Why)), _, _, _) :- !,
     cw(W0), world_set_arm_unknown(W0, W), set_world(W),
-    fail_task("lost contact with the arm: ~w; nothing moves until connected(yes)", [Why]).
+    (   Kind == restart                 % contact is fine, the registers were reset
+    ->  fail_task("the arm's position is unknown: ~w; check where it is, then connected(yes)", [Why])
+    ;   fail_task("lost contact with the arm: ~w; nothing moves until connected(yes)", [Why])
+    ).
 outcome(lost(Why), _, _, _) :-
     cw(W0), world_set_arm_unknown(W0, W), set_world(W),
     fail_task("lost contact with the arm (~w); its position is unknown until connected(yes)", [Why]).
@@ -1189,10 +1189,26 @@ connect_ :-
           ( exception_text(E, T),
             fail_task("cannot connect to ~w: ~w", [Port, T]) )),
     Pt = p(X,Y,Z,P,R,G),
+    gripper_agrees(G),
     cw(W0), world_set_arm(W0, [X,Y,Z], [P,R,G], W), set_world(W),
     motion_set_actuator(robot_actuate),
     set_setting(connected, yes),
     say("Connected to the TeachMover on ~w; the arm is at ~w.", [Port, [X,Y,Z]]).
+%   The model says the gripper holds a part, but the grip width read back
+%   is not that part's (a controller restart, or the part slipped): the
+%   model lets go of it where it was, and it comes to rest on what is
+%   below; the user is asked to check.
+gripper_agrees(G) :-
+    cw(W0),
+    (   world_held(W0, H), H \== nothing,
+        world_object(W0, H, L, [_,_,Wd], _),
+        \+ robot:robot_grip_agrees(G, Wd)
+    ->  release(H),
+        say("The gripper reads back ~w in, not ~w's ~w in: I no longer hold ~w (it was at ~w; check it).",
+            [G, H, Wd, H, L])
+    ;   true
+    ).
+
 robot_actuate(From, To, Speed, Outcome) :-
     robot:robot_move(From, To, Speed, Outcome).
 

@@ -5,7 +5,8 @@
             robot_disconnect/0,           %
             robot_connected/0,            %
             robot_move/4,                 % +From, +To, +Speed, -Outcome
-            robot_read/1                  % -Point
+            robot_read/1,                 % -Point
+            robot_grip_agrees/2           % +Grip, +Width
           ]).
 :- autoload(library(error), [must_be/2, type_error/2]).
 :- autoload(library(shlib), [load_foreign_library/1]).
@@ -122,13 +123,30 @@ robot_connected :-
 %   is and is only validated: the move is computed from the arm's own
 %   registers, which are the truth.  Outcome is one of
 %
-%     - ok
+%     - ok: the arm answered "done" and its registers, read back, are
+%       To's counts
 %     - rejected(Reason): the kinematics refused To; nothing was sent
-%     - stopped(Actual): the STOP key (reply 2), a refused or cut-short
-%       move (reply 0), or no/garbled reply; Actual is the point of the
-%       registers read back with @READ
-%     - lost(Reason): the position could not be read back (timeout,
-%       unplugged cable, garbage); motion is refused until robot_connect/1
+%     - stopped(Actual, fault(Kind, Moved, Text)): the move went wrong
+%       but the registers could be read back with @READ; Actual is their
+%       point, where the arm really is.  Kind names the fault:
+%         joint_limit  reply 0: the controller refused or cut the move short
+%         stop_key     reply 2: the STOP key on the pendant
+%         garbled      a reply that is no status line, partial or overlong
+%         timeout      no reply in time (a silent arm)
+%         noise        stray bytes while no command was outstanding
+%         duplicate    two replies to one command, or a "done" too early
+%         line_error   any other error of the serial line
+%       Moved is none (the arm did not move), part (it stopped on the
+%       way), all (it got to To, but the move was not confirmed) or
+%       unknown.  Text is the message, the fault's words first: 'joint
+%       limit (the controller cut the move short)'.
+%     - lost(fault(Kind, unknown, Text)): the position is unknown: it
+%       could not be read back (Kind one of the above, or hangup: the
+%       line closed, or not_connected), or Kind is restart: the
+%       registers read back off the move's path (zero after the
+%       controller restarted), so they no longer say where the arm is.
+%       Motion is refused until robot_connect/1; robot_read/1 still
+%       reads the registers
 %
 %   @error type_error(p/6 point, From/To)
 %   @error type_error(between(0,15), Speed)
@@ -142,6 +160,9 @@ robot_move(From, To, Speed, Outcome) :-
 %!  robot_read(-Point) is det.
 %
 %   Point is where the arm is: the forward kinematics of its registers.
+%   Its sixth argument is the gripper opening the registers say, in
+%   inches: compare it with the model's held part with
+%   robot_grip_agrees/2 (after a controller restart it reads 0).
 %
 %   @error robot(Message) when not connected or the arm does not answer
 robot_read(Point) :-
@@ -151,6 +172,20 @@ robot_read(Point) :-
     ->  throw(error(robot(Msg), context(robot_read/1, _)))
     ;   Point = Result
     ).
+
+%!  robot_grip_agrees(+Grip, +Width) is semidet.
+%
+%   True when Grip, a gripper opening read back (the sixth argument of
+%   robot_read/1's point), is Width inches to within 0.01 in: what the
+%   registers say agrees with a model that holds a part Width wide (or,
+%   with Width 0, nothing in a closed gripper).  A gripper is set to the
+%   held part's width by one @STEP and read back within one half-step
+%   (1/370.9 in), so anything further off means the registers changed
+%   behind the model's back: a controller restart, or the pendant.
+robot_grip_agrees(Grip, Width) :-
+    must_be(number, Grip),
+    must_be(number, Width),
+    abs(Grip - Width) =< 0.01.
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Not exported: for the calc tests and for use by hand.

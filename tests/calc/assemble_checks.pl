@@ -1,9 +1,8 @@
 /*  assemble_checks.pl -- the planner's connected(yes) on tmsim, for
     test_assemble.sh: Appendix A's assemble, and the same task with the
-    STOP key pressed or the pty closed in the middle.  Phases are goals
-    named on the command line; each prints "ok - ..." / "not ok - ...".
-    Arguments after --: the port, and a flag file the shell creates once a
-    fresh tmsim is running on the port.
+    STOP key pressed or the line closed in the middle (tmsim injects
+    them, --fault-file).  Phases are goals named on the command line; each
+    prints "ok - ..." / "not ok - ...".  The argument after --: the port.
 */
 :- use_module('../../prolog/planner').
 
@@ -61,14 +60,8 @@ lost :-
     check('hangup: the task fails', \+ assemble(part1, part2, [8.0,0.0,0.0])),
     check('hangup: the arm\'s position is unknown', \+ catch(planner:arm_point(_), _, fail)),
     check('hangup: no motion until connected(yes)', \+ moveArm([5,0,5])),
-    current_prolog_flag(argv, [_, Flag|_]),
-    wait_for(Flag, 100),
-    check('hangup: connected(yes) to a fresh tmsim', connected(yes)),
+    check('hangup: connected(yes) to the line again', connected(yes)),
+    check('hangup: the world model\'s arm matches tmsim\'s registers',
+          ( planner:arm_point(A0), near_counts(A0) )),
     check('hangup: the arm moves again', moveArm([5,0,5])),
     check('hangup: to exactly the planned point', ( planner:arm_point(A), at_counts(A) )).
-
-wait_for(F, N) :-
-    (   exists_file(F) -> true
-    ;   N > 0 -> sleep(0.1), N1 is N - 1, wait_for(F, N1)
-    ;   true
-    ).

@@ -14,7 +14,7 @@ cd "$(dirname "$0")" || exit 2
 GOLD="$ROOT/tests/golden"
 run() { timeout 120 "$SWIPL" -q -g "$1" -t halt assemble_checks.pl -- "$2" "$3" >"$TMP/$1.txt" 2>&1; }
 
-start_tmsim a
+start_tmsim a --speed-factor 0.001
 run full "$TMP/a"
 tally "$TMP/full.txt"
 grep -q "Assembly Task: Completed" "$TMP/full.txt"
@@ -48,26 +48,24 @@ grep -q "cannot connect to /nonexistent/teachmover: .*No such file" "$TMP/reject
 check "no arm: the planner says why it cannot connect" [ $? -eq 0 ]
 stop_tmsim r
 
-# STOP key part way through the task (speed 10: about 1.1 s per move at 0.1)
-start_tmsim s --speed-factor 0.1
-( sleep 2; kill -USR1 "$(pid_of s)" ) &
-K=$!
+# STOP key part way through the task: at the 6th @STEP
+start_tmsim s --speed-factor 0.001 --fault-file "$TMP/s.fault"
+echo "1 stop after 5" >"$TMP/s.fault"
 run stop "$TMP/s"
 tally "$TMP/stop.txt"
-grep -q "the arm stopped at \[.*\] before reaching" "$TMP/stop.txt"
-check "STOP: the planner reports where the arm stopped" [ $? -eq 0 ]
-wait "$K"
+grep -q "the arm stopped at \[.*\] before reaching \[.*\]: STOP key" "$TMP/stop.txt"
+check "STOP: the planner reports where the arm stopped, and the STOP key" [ $? -eq 0 ]
+same "$(steps_in_log s)" 7 "STOP: six moves, then one after connected(yes); none resent"
 stop_tmsim s
 
-# the pty closes part way through the task
-start_tmsim l --speed-factor 0.1
-( sleep 2; stop_tmsim l; start_tmsim l; touch "$TMP/restarted" ) &
-K=$!
-run lost "$TMP/l" "$TMP/restarted"
+# the line closes part way through the task (and tmsim opens a new one on
+# the same link: the cable put back)
+start_tmsim l --speed-factor 0.001 --fault-file "$TMP/l.fault"
+echo "1 hangup after 5" >"$TMP/l.fault"
+run lost "$TMP/l"
 tally "$TMP/lost.txt"
-grep -q "lost contact with the arm" "$TMP/lost.txt"
-check "hangup: the planner says contact was lost" [ $? -eq 0 ]
-wait "$K"
+grep -q "lost contact with the arm: line closed" "$TMP/lost.txt"
+check "hangup: the planner says contact was lost, and that the line closed" [ $? -eq 0 ]
 stop_tmsim l
 
 finish

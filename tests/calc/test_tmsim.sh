@@ -2,9 +2,10 @@
 # tests/calc/test_tmsim.sh: tmsim driven by the calc command line.
 #
 # The pty and its link, @READ at home, a move whose registers are the IK
-# counts, a rejected point that sends nothing, the time-stamped log, @CLOSE
-# meeting an object named by --object-file, @RESET, and arm time scaled by
-# --speed-factor.
+# counts, a rejected point that sends nothing, the time-stamped log,
+# --state, the fault file's grammar, @CLOSE meeting an object named by
+# --object-file, @RESET, and arm time scaled by --speed-factor or none
+# (--instant).
 . "$(dirname "$0")/lib.sh"
 
 start_tmsim a || { bad "tmsim starts"; finish; exit 1; }
@@ -33,6 +34,25 @@ bad_stamps=$(grep -v -E '^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}\
 same "$bad_stamps" 0 "every log line has a time stamp"
 same "$(grep -c ' @READ$' "$TMP/a.log" | awk '$1>0{print "yes"}')" yes "the log holds the @READs too"
 
+# --state: the registers, rewritten before every reply
+stop_tmsim a
+start_tmsim a --state "$TMP/a.state" --fault-file "$TMP/a.fault"
+same "$(cat "$TMP/a.state")" "0 0 0 0 0 0" "--state holds the registers at start"
+"$CALC" --port "$TMP/a" --speed 15 move 5 0 5 -90 0 0 >/dev/null
+same "$(cat "$TMP/a.state")" "$(regs a)" "--state holds the registers after a move"
+# a fault file that is not understood is logged and fires nothing
+echo "1 explode" >"$TMP/a.fault"
+same "$("$CALC" --port "$TMP/a" --speed 15 move 5 0 4 -90 0 0 | cut -d' ' -f1)" ok "an unknown fault fires nothing"
+grep -q "# fault file: not understood: explode" "$TMP/a.log"
+check "and is logged" [ $? -eq 0 ]
+echo "2 stop 10 after x" >"$TMP/a.fault"
+same "$("$CALC" --port "$TMP/a" --speed 15 move 5 0 5 -90 0 0 | cut -d' ' -f1)" ok "a bad 'after' fires nothing"
+# 'after N': the fault waits for the (N+1)th motion command; an ID fires once
+echo "3 limit 0 after 1" >"$TMP/a.fault"
+same "$("$CALC" --port "$TMP/a" --speed 15 move 5 0 4 -90 0 0 | cut -d' ' -f1)" ok "after 1: the first move passes"
+same "$("$CALC" --port "$TMP/a" --speed 15 move 5 0 5 -90 0 0 2>/dev/null | cut -d' ' -f1)" stopped "and the second is cut"
+same "$("$CALC" --port "$TMP/a" --speed 15 move 5 0 5 -90 0 0 | cut -d' ' -f1)" ok "the same ID does not fire again"
+
 # @CLOSE meets an object named by --object-file, read at every @CLOSE
 stop_tmsim a
 start_tmsim g --object-file "$TMP/object"
@@ -47,6 +67,14 @@ same "$(echo "$out" | awk '{print $7 - $4}')" 0 "with nothing there @CLOSE close
 same "$("$CALC" --port "$TMP/g" reset | cut -c1-14)" "ok 0 0 0 0 0 0" "@RESET zeroes the registers"
 same "$(regs g)" "0 0 0 0 0 0" "and tmsim agrees"
 stop_tmsim g
+
+# --instant: no arm time at all
+start_tmsim i --instant
+t0=$(date +%s.%N)
+"$CALC" --port "$TMP/i" --speed 0 move 5 0 5 -90 0 0 >/dev/null
+t1=$(date +%s.%N)
+check "--instant: a 35 s move at once" awk -v a="$t0" -v b="$t1" 'BEGIN { exit !(b - a < 1) }'
+stop_tmsim i
 
 # Arm time: 1095 half-steps at speed 15 (240) take 2.19 s on the real arm.
 start_tmsim t --speed-factor 0.5
