@@ -83,9 +83,13 @@ motion_set_stop_check(G) :-
 
 %!  motion_actuate(+From, +To, +Speed, -Outcome) is det.
 %
-%   Outcome is ok, rejected(Reason), stopped(ActualPoint), lost(Reason),
-%   or interrupted when the stop check fired before the motion started
-%   (the arm is still at From).
+%   Outcome is ok, rejected(Reason), stopped(ActualPoint) (the STOP key,
+%   from an actuator that names no fault), stopped(ActualPoint,
+%   fault(Kind, Moved, Text)) (CALC: Kind joint_limit, stop_key, garbled,
+%   timeout, noise, duplicate ...; Moved none, part or all), lost(Reason)
+%   or lost(fault(Kind, unknown, Text)) (the position is unknown), or
+%   interrupted when the stop check fired before the motion started (the
+%   arm is still at From).  docs/calc.md has the table of faults.
 motion_actuate(_, _, _, ok) :- rehearsing, !.
 motion_actuate(_, _, _, interrupted) :-
     stop_check(G), catch(G, _, fail), !.
