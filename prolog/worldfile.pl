@@ -95,6 +95,10 @@ worldfile_read(File, Opts, W, Errors) :-
 error_text(File, e(0, _, M), T) :- !, format(atom(T), "~w:0: ~w", [File, M]).
 error_text(File, e(L, C, M), T) :- format(atom(T), "~w:~w:~w: ~w", [File, L, C, M]).
 
+%   The largest world file read: 32 MiB (10,000 parts take about 1 MB).
+:- dynamic size_limit/1.
+size_limit(33554432).
+
 %   What keeps File from being read as a world file at all.
 file_problem(File, Why) :-
     (   \+ atom(File), \+ string(File)
@@ -102,7 +106,11 @@ file_problem(File, Why) :-
     ;   exists_directory(File)
     ->  Why = 'is a directory, not a world file'
     ;   exists_file(File)
-    ->  \+ access_file(File, read), Why = 'cannot be read (permission denied)'
+    ->  (   \+ access_file(File, read) -> Why = 'cannot be read (permission denied)'
+        ;   size_file(File, Size), size_limit(Max), Size > Max
+        ->  MiB is Max // 1048576,
+            format(atom(Why), "is larger than ~d MiB, the limit for world files", [MiB])
+        )
     ;   catch(size_file(File, _), _, fail)
     ->  Why = 'is not a regular file (a device, FIFO or socket)'
     ;   Why = 'no such file'

@@ -24,13 +24,16 @@ HDRS    := $(wildcard *.h)
 
 .PHONY: all test bench fuzz clean install unit conformance corpus e2e
 
-all: rvg ../prolog/pragma.qlf
+all: rvg ../prolog/rvg.qlf
 
 # The planner and Pragma compiled to one quick-load file: rvg starts from
-# it when it is newer than every prolog/*.pl (else from the sources).
+# it when it is newer than every prolog/*.pl (else from the sources).  It
+# is named after no module, so that use_module(pragma) in a test never
+# picks it instead of pragma.pl.
 PLSRC := $(wildcard ../prolog/*.pl)
-../prolog/pragma.qlf: $(PLSRC)
+../prolog/rvg.qlf: $(PLSRC)
 	swipl -q -g "create_prolog_flag(rvg_embedded, true, []), qcompile('../prolog/pragma', [include(user)])" -t halt
+	mv ../prolog/pragma.qlf $@
 
 rvg: $(APP) $(HDRS)
 	$(CC) $(CFLAGS) $(WARN) $(SWIPL_CFLAGS) -o $@ $(APP) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
@@ -101,13 +104,13 @@ fuzz: fuzz_load fuzz_sent fuzz_seam
 	mkdir -p fuzz-seam-corpus && cp fuzz-sent-corpus/* fuzz-seam-corpus/
 	ASAN_OPTIONS=detect_leaks=0 ./fuzz_seam -max_total_time=$(FUZZ_TIME) -max_len=512 -timeout=10 fuzz-seam-corpus
 
-install: rvg ../prolog/pragma.qlf
+install: rvg ../prolog/rvg.qlf
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/rvg/lexicon $(DESTDIR)$(PREFIX)/share/rvg/prolog
 	install -m 755 rvg $(DESTDIR)$(PREFIX)/bin/rvg
 	install -m 644 ../lexicon/robot.syn ../lexicon/robot.lex $(DESTDIR)$(PREFIX)/share/rvg/lexicon/
 	install -m 644 ../prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
-	if [ -f ../prolog/pragma.qlf ]; then install -m 644 ../prolog/pragma.qlf $(DESTDIR)$(PREFIX)/share/rvg/prolog/; fi
+	if [ -f ../prolog/rvg.qlf ]; then install -m 644 ../prolog/rvg.qlf $(DESTDIR)$(PREFIX)/share/rvg/prolog/; fi
 
 clean:
-	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent fuzz_seam *.o ../prolog/pragma.qlf
+	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent fuzz_seam *.o ../prolog/rvg.qlf ../prolog/pragma.qlf
 	rm -rf fuzz-corpus fuzz-sent-corpus fuzz-seam-corpus crash-* leak-* timeout-* oom-*

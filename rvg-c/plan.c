@@ -110,14 +110,14 @@ static int load(const char *dir, const char *file, char *err, int errsize)
   return rc == 1 ? 0 : -1;
 }
 
-/* Is dir/pragma.qlf (make's compiled planner and Pragma) newer than every
+/* Is dir/rvg.qlf (make's compiled planner and Pragma) newer than every
 ** Prolog source in dir?  Then it is what the sources would give, and it
 ** loads in a third of the time. */
 static int qlf_fresh(const char *dir)
 {
   char path[4096];
   struct stat q, st;
-  snprintf(path, sizeof path, "%s/pragma.qlf", dir);
+  snprintf(path, sizeof path, "%s/rvg.qlf", dir);
   if (stat(path, &q) < 0) return 0;
   DIR *d = opendir(dir);
   if (!d) return 0;
@@ -159,7 +159,7 @@ int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
            && call_pred("user", "create_prolog_flag", 3, a, err, errsize) == 1;
   PL_discard_foreign_frame(fid);
   if (!ok) return -1;
-  if (!qlf_fresh(prolog_dir) || load(prolog_dir, "pragma.qlf", err, errsize) < 0) {
+  if (!qlf_fresh(prolog_dir) || load(prolog_dir, "rvg.qlf", err, errsize) < 0) {
     err[0] = '\0';
     if (load(prolog_dir, "planner.pl", err, errsize) < 0) return -1;
     if (load(prolog_dir, "pragma.pl", err, errsize) < 0) return -1;

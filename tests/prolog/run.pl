@@ -9,7 +9,7 @@
 :- use_module(library(plunit)).
 :- create_prolog_flag(rvg_embedded, true, []).
 
-:- dynamic summary/2.
+:- dynamic summary/2, hook_error/1.
 :- multifile user:message_hook/3.
 user:message_hook(plunit(S), silent, _) :-
     is_dict(S), get_dict(passed, S, P), get_dict(failed, S, F0),
@@ -25,8 +25,15 @@ user:message_hook(plunit(S), silent, _) :-
    forall(member(T, [test_render, test_world, test_golden, test_planner, test_worldfile, test_miclog, test_boundaries, test_props, test_safety, test_pragma]),
           ( atomic_list_concat([D, '/', T, '.pl'], F), consult(F) )).
 
+%   plunit (9.0) counts neither a failed setup nor a failed cleanup: the
+%   error it prints is counted here, so such a test cannot pass silently.
+user:message_hook(error(goal_failed(G), _), error, _) :-
+    assertz(hook_error(G)), fail.
+
 main :-
     ( run_tests -> Ok = true ; Ok = false ),
-    (   summary(P, F) -> true ; P = 0, F = 1 ),
+    (   summary(P, F0) -> true ; P = 0, F0 = 1 ),
+    aggregate_all(count, hook_error(_), NE),
+    F is F0 + NE,
     format("~d passed, ~d failed~n", [P, F]),
     (   Ok == true, F =:= 0, P > 0 -> halt(0) ; halt(1) ).

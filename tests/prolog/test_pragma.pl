@@ -7,7 +7,7 @@
     questions back as outcomes, and names that stay atoms.
 */
 :- use_module(library(plunit)).
-:- use_module('../../prolog/pragma').
+:- use_module('../../prolog/pragma.pl').
 :- use_module('../../prolog/world').
 :- use_module('../../prolog/motion').
 :- use_module('../../prolog/planner').

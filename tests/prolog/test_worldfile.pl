@@ -135,6 +135,16 @@ test(a_big_world_reports_its_one_overlap_and_one_floating_part) :-
     format(atom(E2), "~w:10004:1: extra2 floats in the air at [60,60,3]: nothing is under it", [F]),
     assertion(E == [E1, E2]).
 
+test(a_file_over_the_size_limit_is_refused_unread,
+     [setup(( worldfile:size_limit(Old), retractall(worldfile:size_limit(_)),
+              assertz(worldfile:size_limit(100)) )),
+      cleanup(( retractall(worldfile:size_limit(_)), assertz(worldfile:size_limit(Old)) ))]) :-
+    repo_path('tests/worlds/appendix_f.pl', F),
+    worldfile:worldfile_read(F, W, Errs),
+    var(W),
+    Errs = [E],
+    once(sub_atom(E, _, _, _, 'is larger than 0 MiB, the limit for world files')).
+
 :- end_tests(worldfile).
 
 world_text(Text, F) :-
