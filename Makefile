@@ -14,7 +14,7 @@ DEB_FUZZ := clang libclang-rt-14-dev
 # Parts that already have a Makefile take part in all/test/bench/clean.
 PARTS := $(patsubst %/Makefile,%,$(wildcard calc/Makefile micc/Makefile rvg-c/Makefile))
 
-.PHONY: all deps deps-fuzz test test-prolog run bench install clean fuzz
+.PHONY: all deps deps-fuzz test test-prolog run bench install clean fuzz fuzz-long
 
 all: deps
 	@for p in $(PARTS); do $(MAKE) -C $$p all || exit 1; done
@@ -69,6 +69,11 @@ bench: all
 
 fuzz: deps-fuzz all
 	@for p in $(PARTS); do $(MAKE) -C $$p fuzz || exit 1; done
+
+# The long campaign: FUZZ_RUNS (10M) executions per target on the corpus
+# kept in tests/fuzz/, minimised back there; figures in tests/fuzz/RESULTS.
+fuzz-long: deps-fuzz all
+	sh tests/fuzz_long.sh
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/share/rvg/prolog $(DESTDIR)$(PREFIX)/bin
