@@ -479,7 +479,23 @@ static int read_regs(tm_proto *p, const char *after, int *in)
   if (send_cmd(p, 0, "READ") < 0) return -1;
   tm_fault stray = after ? p->stray : TM_FAULT_NONE;
   for (;;) {
-      if (get_line(p, line, sizeof line, deadline, "@READ", window) < 0) return -1;
+    if (get_line(p, line, sizeof line, deadline, "@READ", window) < 0) return -1;
+    /* Strict: noise that reached the line after the move's reply but
+    ** before this @READ's (a busy host reads late) stands in front of a
+    ** good line.  It is line noise, not a garbled @READ. */
+    if (after && tm_proto_parse_status(line) < 0 && tm_proto_parse_ints(line, v, TM_NMOTORS + 1) < TM_NMOTORS) {
+      size_t len = strlen(line);
+      for (size_t t = 1; t < len; t++)
+        if (tm_proto_parse_status(line + t) >= 0 || tm_proto_parse_ints(line + t, v, TM_NMOTORS + 1) >= TM_NMOTORS) {
+          if (stray == TM_FAULT_NONE) {
+            escape(esc, sizeof esc, line, t);
+            snprintf(p->stray_why, sizeof p->stray_why, "%zu stray byte%s \"%s\"", t, t == 1 ? "" : "s", esc);
+            stray = TM_FAULT_NOISE;
+          }
+          memmove(line, line + t, len - t + 1);
+          break;
+        }
+    }
     if (tm_proto_parse_status(line) >= 0 && status_seen < 4) { status_seen++; continue; }
     n = tm_proto_parse_ints(line, v, TM_NMOTORS + 1);
     if (n < TM_NMOTORS || !status_seen) {
