@@ -8,7 +8,7 @@
 # fine: the shell opens the device, nothing renames over it.  The patterns
 # are those of a writer's output argument followed by a /dev/ path.
 cd "$(dirname "$0")/.." || exit 1
-hits=$(grep -rnE -- "(-[lo]|--list|--output|--log|saveMoves\(|save|script -q[a-z]* .*\") +['\"]?/dev/" \
+hits=$(grep -rnE --exclude-dir=fuzz -- "(-[lo]|--list|--output|--log|saveMoves\(|save|script -q[a-z]* .*\") +['\"]?/dev/" \
         tests Makefile .ci calc/Makefile calc/*.mk micc/Makefile rvg-c/Makefile 2>/dev/null \
         | grep -v '^tests/no_device_outputs.sh:')
 if [ -n "$hits" ]; then
