@@ -64,6 +64,8 @@
 :- use_module(library(error)).
 :- use_module(library(readutil)).
 :- use_module(world).
+%   Numbers as the user typed them, every digit kept.
+:- use_module(render, [exact_num_text/2 as num_text, exact_list_text/2 as list_text]).
 :- use_module(motion).
 :- use_module(ask).
 :- use_module(planner).
@@ -142,13 +144,15 @@ set_discourse(D) :- retractall(discourse_(_)), assertz(discourse_(D)).
 %   and a part in the gripper stops the reset (it is really there).
 reset_world(W) :-
     start_world(W0),
-    (   planner:setting(connected, yes)
-    ->  current_world(w(_, Arm, Held)),
-        (   Held == nothing -> true
-        ;   format("The gripper is holding ~w; put it down before I reset the world.~n", [Held]),
+    (   planner:setting_value(connected, yes)
+    ->  catch(planner:keep_real_arm(W0, builtin, W), planner_failure(Why, _), true),
+        (   var(Why) -> true
+        ;   current_world(w(_, _, Held)), Held \== nothing
+        ->  format("The gripper is holding ~w; put it down before I reset the world.~n", [Held]),
             fail
-        ),
-        W0 = w(Os, _, _), W = w(Os, Arm, nothing)
+        ;   format("I cannot reset the world: ~w.~n", [Why]),
+            fail
+        )
     ;   W = W0
     ).
 
@@ -164,18 +168,6 @@ pragma_reset_discourse :- retractall(discourse_(_)).
 %   d(It, Chosen): It is the object "it" refers to (or none); Chosen the
 %   answers already given to "which one?" questions in this request.
 empty_discourse(d(none, [])).
-
-%   Numbers as the user typed them: every digit kept (render.pl rounds to
-%   a millionth, as the appendices print); integral values without a
-%   fraction; only binary noise (1e-12) rounded away.
-num_text(N, T) :-
-    (   integer(N) -> format(atom(T), "~d", [N])
-    ;   abs(N - round(N)) < 1.0e-12 -> I is round(N), format(atom(T), "~d", [I])
-    ;   R is round(N * 1.0e12) / 1.0e12, format(atom(T), "~w", [R])
-    ).
-
-list_text(Ns, T) :-
-    maplist(num_text, Ns, Ts), atomic_list_concat(Ts, ',', I), atomic_list_concat(['[', I, ']'], T).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Clauses: the CPSR frames split where a new clause starts
@@ -1037,7 +1029,7 @@ run_pragma_goal(english_help(_)) :- !, forall(english_help_line(L), format("~w~n
 run_pragma_goal(show_world) :- !, current_world(W), show_world(W).
 run_pragma_goal(reset_world) :- !,
     reset_world(W), set_world(W), retractall(planner:motionCommand(_,_,_)),
-    (   planner:setting(connected, yes)
+    (   planner:setting_value(connected, yes)
     ->  format("The parts are back as they were at the start; the arm stays where it is.~n")
     ;   format("The world is back as it was at the start.~n")
     ).
@@ -1159,7 +1151,7 @@ line_(input(_, _, parse(Frames)), Status) :-
 %   step(Goals) and say(Text) in order.
 request(Cs, D0, Status) :-
     current_world(W0),
-    setting_auto_answer(Mode),
+    planner:setting_value(auto_answer, Mode),
     catch(rehearse_clauses(Cs, W0, D0, 1, Steps, D, Questions, Mode),
           refused(Msg), true),
     set_world(W0),
@@ -1172,7 +1164,6 @@ request(Cs, D0, Status) :-
     ;   Status = failed
     ).
 
-setting_auto_answer(M) :- ( planner:setting(auto_answer, M0) -> M = M0 ; M = ask ).
 
 %   The clauses one after another, each against the world the steps
 %   before it leave (rehearsed).  Questions collects the planner's own

@@ -5,11 +5,15 @@
     when the user typed 8.0) and others in their shortest form
     ([3.75,4.25,0]); MOVES.MIC prints two decimals; its header echoes the
     task the way Appendix C does ("ASSEMBLE( Part1, Part2, [8.0, 0.0, 0.0] )").
+    The English shell echoes the numbers a user typed with every digit
+    (exact_num_text/2).
 */
 
 :- module(render,
           [ num_text/2,                   % +Number, -Atom
             list_text/2,                  % +Numbers, -Atom   "[8,0,0]"
+            exact_num_text/2,             % +Number, -Atom
+            exact_list_text/2,            % +Numbers, -Atom   "[6.1234567,0,0]"
             display_arg/2,                % +Term, -Display
             fixed2/2,                     % +Number, -Atom   "8.00"
             goal_header_text/2,           % +Goal, -Atom
@@ -44,6 +48,27 @@ num_text_(N, Text) :-
 %!  list_text(+Numbers, -Text) is det.
 list_text(Ns, Text) :-
     maplist(num_text, Ns, Ts),
+    bracketed(Ts, Text).
+
+%!  exact_num_text(+N, -Text) is det.
+%
+%   As num_text/2, but every digit the number has is kept: only binary
+%   noise (1e-12) is rounded away.  Pragma's answers use it, so a user who
+%   typed 6.1234567 reads 6.1234567.
+exact_num_text(N, Text) :-
+    (   ( integer(N) ; \+ N =:= N ; abs(N) > 1.0e15 )
+    ->  num_text(N, Text)
+    ;   abs(N - round(N)) < 1.0e-12
+    ->  I is round(N), atom_number(Text, I)
+    ;   R is round(N * 1.0e12) / 1.0e12, format(atom(Text), "~w", [R])
+    ).
+
+%!  exact_list_text(+Numbers, -Text) is det.
+exact_list_text(Ns, Text) :-
+    maplist(exact_num_text, Ns, Ts),
+    bracketed(Ts, Text).
+
+bracketed(Ts, Text) :-
     atomic_list_concat(Ts, ',', Inner),
     atomic_list_concat(['[', Inner, ']'], Text).
 

@@ -270,7 +270,7 @@ rvg_lexicon *rvg_lex_parse(const rvg_grammar *g, const char *file,
       continue;
     }
     if (rvg_scan_is(s, "macros_cat")) {
-      if (!x->elead && s->cstart != s->cend && x->nsem) x->elead = rvg_scan_lead(s);
+      if (!x->mlead && x->nsem) x->mlead = rvg_scan_lead(s);
       rvg_scan_next(s);
       while (s->kind == RVG_TOK_PUNCT && s->text[0] == '#') {
         rvg_scan_next(s);
@@ -298,17 +298,7 @@ rvg_lexicon *rvg_lex_parse(const rvg_grammar *g, const char *file,
     break;
   }
   if (!rvg_scan_is(s, "entries")) { rvg_scan_error(s, "Expected entries but found %s", rvg_scan_what(s)); goto fail; }
-  if (s->cend > s->cstart) {            /* comments before entries join those before macros_cat */
-    char *l = rvg_scan_lead(s);
-    if (x->elead && l) {
-      size_t n = strlen(x->elead) + strlen(l) + 2;
-      char *both = malloc(n);
-      if (both) snprintf(both, n, "%s\n%s", x->elead, l);
-      free(l);
-      l = both;
-    }
-    if (l) { free(x->elead); x->elead = l; }
-  }
+  if (x->nsem || x->nmacro) x->elead = rvg_scan_lead(s);   /* else it was the head */
   rvg_scan_next(s);
   while (rvg_scan_is(s, "e") || rvg_scan_is(s, "class"))
     if (!parse_entry(&L)) goto fail;
@@ -343,7 +333,7 @@ void rvg_lex_free(rvg_lexicon *x)
     free(e->attr); free(e->lead);
   }
   free(x->e);
-  free(x->head); free(x->elead); free(x->tail);
+  free(x->head); free(x->mlead); free(x->elead); free(x->tail);
   for (int i = 0; i < x->nsem; i++) free(x->sem[i]);
   free(x->sem);
   for (int i = 0; i < x->nmacro; i++) { free(x->macro[i]); free(x->mbody[i]); }
@@ -475,7 +465,8 @@ void rvg_lex_print(const rvg_lexicon *x, FILE *f)
     for (int i = 0; i < x->nsem; i++) fprintf(f, " %s", x->sem[i]);
     fprintf(f, "\n");
   }
-  rvg_scan_put_lead(f, x->elead);
+  rvg_scan_put_lead(f, x->mlead);       /* macros are not written: their */
+  rvg_scan_put_lead(f, x->elead);       /* comments go before entries */
   fprintf(f, "entries\n");                /* macros are written expanded */
   for (int i = 0; i < x->n; i++) {
     const rvg_entry *e = &x->e[i];

@@ -55,7 +55,8 @@ typedef struct rvg_lexicon {
   int extended;                      /* uses any extension: robot tokenizer */
   int maxwords;                      /* longest multiword spelling */
   char *head;                        /* comments before the first line */
-  char *elead;                       /* before macros_cat and entries */
+  char *mlead;                       /* comments before macros_cat */
+  char *elead;                       /* comments before entries */
   char *tail;                        /* after the last entry */
 } rvg_lexicon;
 

@@ -133,6 +133,20 @@ static int qlf_fresh(const char *dir)
   return fresh;
 }
 
+/* Module:Setter(rvg_c:Pred): hand Prolog one of the shell's foreign
+** predicates (registered in rvg_plan_open); 0 or -1 with err. */
+static int install(const char *module, const char *setter, const char *pred, char *err, int errsize)
+{
+  fid_t fid = PL_open_foreign_frame();
+  term_t r = PL_new_term_ref(), m = PL_new_term_ref(), p = PL_new_term_ref();
+  int ok = put_atom(m, "rvg_c") && put_atom(p, pred) &&
+           PL_cons_functor(r, PL_new_functor(PL_new_atom(":"), 2), m, p) &&
+           call_pred(module, setter, 1, r, err, errsize) == 1;
+  PL_discard_foreign_frame(fid);
+  if (!ok && !err[0]) snprintf(err, (size_t)errsize, "cannot install rvg_c:%s with %s:%s", pred, module, setter);
+  return ok ? 0 : -1;
+}
+
 int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
                   void *ctx, char *err, int errsize)
 {
@@ -164,27 +178,14 @@ int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
     if (load(prolog_dir, "planner.pl", err, errsize) < 0) return -1;
     if (load(prolog_dir, "pragma.pl", err, errsize) < 0) return -1;
   }
-  /* Ctrl-C reaches the planner between motions */
-  fid = PL_open_foreign_frame();
-  {
-    term_t r = PL_new_term_ref(), m = PL_new_term_ref(), p = PL_new_term_ref();
-    ok = put_atom(m, "rvg_c") && put_atom(p, "interrupted") &&
-         PL_cons_functor(r, PL_new_functor(PL_new_atom(":"), 2), m, p) &&
-         call_pred("motion", "motion_set_stop_check", 1, r, err, errsize) == 1;
-  }
-  PL_discard_foreign_frame(fid);
-  if (!ok) { if (!err[0]) snprintf(err, (size_t)errsize, "cannot install Ctrl-C"); return -1; }
-  /* both kinds of question read the shell's input: rvg_c:read_line */
-  const char *who[2][2] = { { "pragma", "pragma_set_line_reader" }, { "ask", "ask_set_reader" } };
-  for (int i = 0; i < 2; i++) {
-    fid = PL_open_foreign_frame();
-    term_t r = PL_new_term_ref(), m = PL_new_term_ref(), p = PL_new_term_ref();
-    functor_t colon = PL_new_functor(PL_new_atom(":"), 2);
-    ok = put_atom(m, "rvg_c") && put_atom(p, "read_line") && PL_cons_functor(r, colon, m, p)
-         && call_pred(who[i][0], who[i][1], 1, r, err, errsize) == 1;
-    PL_discard_foreign_frame(fid);
-    if (!ok) { if (!err[0]) snprintf(err, (size_t)errsize, "cannot install the line reader"); return -1; }
-  }
+  /* Ctrl-C reaches the planner between motions; both kinds of question
+  ** read the shell's input */
+  static const char *hook[3][3] = {
+    { "motion", "motion_set_stop_check", "interrupted" },
+    { "pragma", "pragma_set_line_reader", "read_line" },
+    { "ask", "ask_set_reader", "read_line" } };
+  for (int i = 0; i < 3; i++)
+    if (install(hook[i][0], hook[i][1], hook[i][2], err, errsize) < 0) return -1;
   return 0;
 }
 

@@ -35,6 +35,13 @@ const char *rvg_shell_datafile(const char *argv0, const char *rel, char *buf, in
   return buf;
 }
 
+/* Drop the line end (LF or CRLF) of a line of length n; its new length. */
+static ssize_t chomp(char *line, ssize_t n)
+{
+  while (n > 0 && (line[n - 1] == '\n' || line[n - 1] == '\r')) line[--n] = '\0';
+  return n;
+}
+
 /* Load grammar and lexicon named by o (or the robot's); 0 or -1. */
 static int rvg_shell_load(const rvg_options *o, rvg_grammar **g, rvg_lexicon **x)
 {
@@ -63,7 +70,7 @@ int rvg_shell_syntax(const rvg_options *o)
   if (!(out = malloc(outsize))) { fprintf(stderr, "rvg: out of memory\n"); return 1; }
   while ((n = getline(&line, &cap, stdin)) >= 0) {
     if (strchr(line, '%')) continue;          /* comment lines, as in sentin.* */
-    while (n > 0 && (line[n - 1] == '\n' || line[n - 1] == '\r')) line[--n] = '\0';
+    n = chomp(line, n);
     if (strspn(line, " \t") == (size_t)n) continue;
     rvg_sentence s;
     if (rvg_sentence_split(&s, x, line) < 0) { fprintf(stderr, "rvg: out of memory\n"); rc = 1; break; }
@@ -135,7 +142,7 @@ static int read_answer(void *ctx, const char *prompt, char **line)
     size_t cap = 0;
     ssize_t n = getline(&l, &cap, stdin);
     if (n < 0) { free(l); printf("%s(no answer)\n", prompt); fflush(stdout); return 0; }
-    while (n > 0 && (l[n - 1] == '\n' || l[n - 1] == '\r')) l[--n] = '\0';
+    n = chomp(l, n);
     printf("%s%s\n", prompt, l);
     fflush(stdout);
     *line = l;
@@ -275,7 +282,7 @@ int rvg_shell_run(const rvg_options *o)
     size_t cap = 0;
     ssize_t n;
     while (!S.quit && (n = getline(&line, &cap, stdin)) >= 0) {
-      while (n > 0 && (line[n - 1] == '\n' || line[n - 1] == '\r')) line[--n] = '\0';
+      n = chomp(line, n);
       if (o->echo) printf("> %s\n", line);
       if (run_sentence(&S, line) < 0) failed = 1;
     }
