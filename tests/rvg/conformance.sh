@@ -5,8 +5,12 @@
 RVG=${1:-./rvg}
 PEER=${2:-../../shared/peer-rvg}
 pass=0; fail=0
+# The peer data lives beside the project (../shared), not in it: a user's
+# fresh clone has none, and then this suite is skipped, said once and
+# counted; CI has it beside its clone, and the suite runs.
 if [ ! -f "$PEER/expected.tsv" ]; then
-  echo "conformance: $PEER/expected.tsv not found"; echo "0 passed, 1 failed"; exit 1
+  echo "conformance: SKIPPED: no peer data at $PEER (it is beside the project, not in it)"
+  echo "0 passed, 0 failed, 1 skipped"; exit 0
 fi
 tmp=${TMPDIR:-/tmp}/rvg-conf.$$
 cut -f1 "$PEER/expected.tsv" > "$tmp.in"
