@@ -2,6 +2,10 @@
 # installs Debian packages, then delegates.  `make run` and `make test` are
 # the two set-up commands the README promises.
 
+# The release, printed by every program's --version (each part's Makefile
+# reads it from here and passes it as RVG_VERSION).
+VERSION := 1.0.0
+
 PREFIX  ?= /usr/local
 DESTDIR ?=
 SWIPL   ?= swipl
