@@ -1,27 +1,32 @@
-# RVG System: top-level build.  Every part has its own Makefile; this one
-# installs Debian packages, then delegates.  `make run` and `make test` are
-# the two set-up commands the README promises.
+# RVG System: the top-level build.  Every part (calc/, micc/, rvg-c/) has
+# its own Makefile; this one builds them in order, runs the suites, and
+# installs.  Installing Debian packages is its own target, `make deps`,
+# which `make run` and `make test` (the two set-up commands the README
+# promises) call first; `make` alone only builds, so it works on any
+# machine that has the libraries.  Shared flags and paths: config.mk.
 
-# The release, printed by every program's --version (each part's Makefile
-# reads it from here and passes it as RVG_VERSION).
-VERSION := 1.0.0
+include config.mk
 
-PREFIX  ?= /usr/local
-DESTDIR ?=
 SWIPL   ?= swipl
 
 # Debian packages the build and the tests need (see README "Dependencies").
 DEB_PKGS := gcc make pkg-config swi-prolog-core swi-prolog-core-packages \
-            libserialport-dev check libcmocka-dev libedit-dev
+            libserialport-dev check libcmocka-dev libedit-dev man-db groff-base
 DEB_FUZZ := clang libclang-rt-14-dev
+DEB_PKG_TOOLS := dpkg-dev debhelper fakeroot lintian
 
-# Parts that already have a Makefile take part in all/test/bench/clean.
-PARTS := $(patsubst %/Makefile,%,$(wildcard calc/Makefile micc/Makefile rvg-c/Makefile))
+PARTS := calc micc rvg-c
 
-.PHONY: all deps deps-fuzz test test-prolog run bench install clean fuzz fuzz-long
+.PHONY: all deps deps-fuzz deps-deb test suites run bench install install-dev \
+        uninstall clean fuzz fuzz-long deb deb-test $(PARTS) \
+        $(addprefix suite-,static prolog $(PARTS) man install)
 
-all: deps
-	@for p in $(PARTS); do $(MAKE) -C $$p all || exit 1; done
+all: $(PARTS)
+
+# micc links calc's kinematics and link libraries; rvg-c's tests drive tmsim.
+$(PARTS):
+	@$(MAKE) --no-print-directory -C $@ all
+micc rvg-c: calc
 
 # Install what is missing (as root), or print the exact command and stop.
 deps:
@@ -41,31 +46,55 @@ deps:
 deps-fuzz: deps
 	@$(MAKE) --no-print-directory deps DEB_PKGS="$(DEB_FUZZ)"
 
-# Every suite runs even when an earlier one fails; the status is the worst.
-# After each suite, /dev/null must still be a character device: a suite
-# that replaced it (a writer renamed a file over it) is named and the run
-# stops there, since every later suite would read a file for end-of-file.
-test: all
-	@st=0; \
-	sh tests/no_device_outputs.sh || st=1; \
-	$(MAKE) --no-print-directory test-prolog || st=1; \
-	sh tests/devnull.sh "planner (tests/prolog)" || exit 1; \
-	for p in $(PARTS); do $(MAKE) -C $$p test || st=1; \
-	  sh tests/devnull.sh "$$p" || exit 1; done; \
-	if [ $$st = 0 ]; then echo "make test: all suites passed"; \
-	else echo "make test: FAILED (see above)"; fi; \
-	exit $$st
+deps-deb: deps
+	@$(MAKE) --no-print-directory deps DEB_PKGS="$(DEB_PKG_TOOLS)"
+
+# `make test`: packages, the build, then every suite.  The suites run in
+# parallel (as many as the machine has cores, unless -j was given), each
+# one's output kept together (-O); every suite runs even when another
+# fails (-k).  After each suite /dev/null must still be a character
+# device: a suite that replaced it (a writer renamed a file over it) is
+# named.  The status is the worst of them.
+NPROC := $(shell nproc 2>/dev/null || echo 1)
+JOBS  := $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC))
+test:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory all
+	@if $(MAKE) --no-print-directory -k $(JOBS) -O suites; then \
+	  echo "make test: all suites passed"; \
+	else echo "make test: FAILED (see the suites marked FAILED above)"; exit 1; fi
+
+suites: $(addprefix suite-,static prolog $(PARTS) man install)
+
+# One suite: run it, then check /dev/null, naming the suite.
+define suite
+	@echo "== suite $(1)"; \
+	if $(2); then echo "== suite $(1): passed"; \
+	else echo "== suite $(1): FAILED"; st=1; fi; \
+	sh tests/devnull.sh "$(1)" || st=1; exit $${st:-0}
+endef
+
+suite-static:
+	$(call suite,static,sh tests/no_device_outputs.sh)
+suite-prolog:
+	$(call suite,planner (tests/prolog),$(SWIPL) --on-error=status -q -g main -t halt tests/prolog/run.pl)
+$(addprefix suite-,$(PARTS)):
+	$(call suite,$(@:suite-%=%),$(MAKE) --no-print-directory -C $(@:suite-%=%) test)
+suite-man:
+	$(call suite,man pages,sh tests/man.sh)
+suite-install:
+	$(call suite,staged install,sh tests/install.sh)
 
 test-prolog:
 	$(SWIPL) --on-error=status -q -g main -t halt tests/prolog/run.pl
 
 # `make run`: tmsim on a pseudo-terminal, and the English shell on it
-# (tests/rvg/run-shell.sh).  Without the shell, the planner's toplevel.
+# (tests/rvg/run-shell.sh).
 TMSIM_SPEED ?= 0.1
-run: all
-	@if [ -x rvg-c/rvg ] && [ -x calc/tmsim ]; then \
-	  TMSIM_SPEED=$(TMSIM_SPEED) sh tests/rvg/run-shell.sh; \
-	else $(SWIPL) prolog/planner.pl; fi
+run:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory all
+	@TMSIM_SPEED=$(TMSIM_SPEED) sh tests/rvg/run-shell.sh
 
 bench: all
 	$(SWIPL) -q -g main -t halt tests/prolog/bench.pl
@@ -79,13 +108,54 @@ fuzz: deps-fuzz all
 fuzz-long: deps-fuzz all
 	sh tests/fuzz_long.sh
 
+# What `make install` puts where (config.mk has the directories).  The
+# thesis's CALC is installed as rvg-calc: Debian's own `calc` package owns
+# /usr/bin/calc.  The planner launcher is a two-line script that runs
+# prolog/rvg_planner.pl from DATADIR.  No headers and no static library:
+# `make install-dev` adds them.  `make uninstall` removes exactly these.
+BIN_FILES  := rvg micc tmsim rvg-calc rvg-planner
+PL_FILES   := $(notdir $(wildcard prolog/*.pl)) rvg.qlf
+LEX_FILES  := robot.syn robot.lex
+MAN1_FILES := $(notdir $(wildcard docs/man/*.1))
+MAN5_FILES := $(notdir $(wildcard docs/man/*.5))
+
 install: all
-	install -d $(DESTDIR)$(PREFIX)/share/rvg/prolog $(DESTDIR)$(PREFIX)/bin
-	install -m 644 prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
-	printf '#!/bin/sh\nexec swipl "%s/share/rvg/prolog/planner.pl" "$$@"\n' "$(PREFIX)" \
-	  > $(DESTDIR)$(PREFIX)/bin/mic-planner
-	chmod 755 $(DESTDIR)$(PREFIX)/bin/mic-planner
-	@for p in $(PARTS); do $(MAKE) -C $$p install PREFIX=$(PREFIX) DESTDIR=$(DESTDIR) || exit 1; done
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/prolog $(DESTDIR)$(DATADIR)/lexicon \
+	  $(DESTDIR)$(LIBDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
+	install -m 755 rvg-c/rvg micc/micc calc/tmsim $(DESTDIR)$(BINDIR)/
+	install -m 755 calc/calc $(DESTDIR)$(BINDIR)/rvg-calc
+	printf '#!/bin/sh\nexec swipl "%s/prolog/rvg_planner.pl" "$$@"\n' "$(DATADIR)" \
+	  > $(DESTDIR)$(BINDIR)/rvg-planner
+	chmod 755 $(DESTDIR)$(BINDIR)/rvg-planner
+	@# -p keeps the times: rvg starts from rvg.qlf only while it is newer
+	@# than every source beside it.
+	install -p -m 644 prolog/*.pl prolog/rvg.qlf $(DESTDIR)$(DATADIR)/prolog/
+	install -m 644 $(addprefix lexicon/,$(LEX_FILES)) $(DESTDIR)$(DATADIR)/lexicon/
+	install -m 644 calc/calc.so $(DESTDIR)$(LIBDIR)/
+	$(if $(MAN1_FILES),install -m 644 $(addprefix docs/man/,$(MAN1_FILES)) $(DESTDIR)$(MANDIR)/man1/)
+	$(if $(MAN5_FILES),install -m 644 $(addprefix docs/man/,$(MAN5_FILES)) $(DESTDIR)$(MANDIR)/man5/)
+
+install-dev: all
+	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR)
+	install -m 644 calc/tm_kin.h $(DESTDIR)$(INCDIR)/
+	install -m 644 calc/libtmkin.a $(DESTDIR)$(LIBDIR)/
+
+uninstall:
+	rm -f $(addprefix $(DESTDIR)$(BINDIR)/,$(BIN_FILES))
+	rm -f $(addprefix $(DESTDIR)$(DATADIR)/prolog/,$(PL_FILES))
+	rm -f $(addprefix $(DESTDIR)$(DATADIR)/lexicon/,$(LEX_FILES))
+	rm -f $(DESTDIR)$(LIBDIR)/calc.so $(DESTDIR)$(LIBDIR)/libtmkin.a $(DESTDIR)$(INCDIR)/tm_kin.h
+	rm -f $(addprefix $(DESTDIR)$(MANDIR)/man1/,$(MAN1_FILES)) $(addprefix $(DESTDIR)$(MANDIR)/man5/,$(MAN5_FILES))
+	-rmdir $(DESTDIR)$(DATADIR)/prolog $(DESTDIR)$(DATADIR)/lexicon $(DESTDIR)$(DATADIR) \
+	  $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR) 2>/dev/null
+
+# The Debian package, built from a copy of the tracked files in a scratch
+# folder (dpkg-buildpackage writes beside the source tree), then linted,
+# installed, run and removed: tests/deb.sh (as root; .ci/run calls it).
+deb: deps-deb
+	sh tests/deb.sh --build-only
+deb-test: deps-deb
+	sh tests/deb.sh
 
 clean:
 	@for p in $(PARTS); do $(MAKE) -C $$p clean; done
