@@ -19,7 +19,7 @@ PARTS := calc micc rvg-c
 
 .PHONY: all deps deps-fuzz deps-deb test suites run bench install install-dev \
         uninstall clean fuzz fuzz-long deb deb-test $(PARTS) \
-        $(addprefix suite-,static prolog $(PARTS) man install)
+        $(addprefix suite-,static hygiene prolog $(PARTS) man install)
 
 all: $(PARTS)
 
@@ -51,20 +51,20 @@ deps-deb: deps
 
 # `make test`: packages, the build, then every suite.  The suites run in
 # parallel (as many as the machine has cores, unless -j was given), each
-# one's output kept together (-O); every suite runs even when another
+# one's output kept together (--output-sync=recurse); every suite runs even when another
 # fails (-k).  After each suite /dev/null must still be a character
 # device: a suite that replaced it (a writer renamed a file over it) is
 # named.  The status is the worst of them.
 NPROC := $(shell nproc 2>/dev/null || echo 1)
-JOBS  := $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC))
+JOBS   = $(if $(filter -j%,$(MAKEFLAGS)),,-j$(NPROC))
 test:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory all
-	@if $(MAKE) --no-print-directory -k $(JOBS) -O suites; then \
+	@if $(MAKE) --no-print-directory -k $(JOBS) --output-sync=recurse suites; then \
 	  echo "make test: all suites passed"; \
 	else echo "make test: FAILED (see the suites marked FAILED above)"; exit 1; fi
 
-suites: $(addprefix suite-,static prolog $(PARTS) man install)
+suites: $(addprefix suite-,static hygiene prolog $(PARTS) man install)
 
 # One suite: run it, then check /dev/null, naming the suite.
 define suite
@@ -76,6 +76,8 @@ endef
 
 suite-static:
 	$(call suite,static,sh tests/no_device_outputs.sh)
+suite-hygiene:
+	$(call suite,build hygiene,sh tests/hygiene.sh)
 suite-prolog:
 	$(call suite,planner (tests/prolog),$(SWIPL) --on-error=status -q -g main -t halt tests/prolog/run.pl)
 $(addprefix suite-,$(PARTS)):

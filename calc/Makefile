@@ -3,20 +3,19 @@
 # Each fragment prefixes its variables (KIN_, LINK_) and defines the
 # targets kin-all/kin-test/kin-bench/kin-fuzz/kin-clean and link-*.
 
-CC      ?= cc
-CFLAGS  ?= -O2 -g
-WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-SAN     := -fsanitize=address,undefined -fno-omit-frame-pointer
-PREFIX  ?= /usr/local
-DESTDIR ?=
+# Flags, sanitizers and the release number come from ../config.mk;
+# installing is the top-level Makefile's job.
+include ../config.mk
 
-.PHONY: all test bench fuzz clean install
+.PHONY: all test bench fuzz clean
 all: kin-all link-all
 test: kin-test link-test
 bench: kin-bench link-bench
 fuzz: kin-fuzz link-fuzz
 clean: kin-clean link-clean
-install: kin-install link-install
 
 include kin.mk
 include link.mk
+
+# Header dependencies, written by -MMD beside each object.
+-include $(wildcard *.d)

@@ -1,33 +1,31 @@
 # calc/kin.mk: the TeachMover kinematics library (tm_kin), its tests,
 # bench and fuzz target.  Included by calc/Makefile, which defines CC,
-# CFLAGS, WARN, SAN, PREFIX and DESTDIR; every variable here is KIN_.
+# CFLAGS, WARN, SAN and DEPFLAGS (../config.mk); every variable here is KIN_.
 #
 #   libtmkin.a      -fPIC objects, for micc and for calc.so
 #   libtmkin-san.a  the same built with $(SAN), for sanitizer test builds
 #   test_kin        Check suite, run plain and under $(SAN) by kin-test
 
-KIN_CFLAGS  := $(CFLAGS) $(WARN) -std=c11 -D_GNU_SOURCE -fPIC
+KIN_CFLAGS  := $(CPPFLAGS) $(CFLAGS) $(WARN) $(CSTD) -fPIC
 KIN_LIBS    := -lm
 KIN_CHECK   := $(shell pkg-config --cflags --libs check 2>/dev/null || echo -lcheck_pic -lsubunit -lrt -lm -pthread)
-KIN_FUZZCC  ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
 KIN_FUZZTIME ?= 30
 # A sanitizer report stops the fuzzer (a crash it keeps), not a line it
 # prints and runs on past.
-KIN_FUZZFLAGS := -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
-                 -fno-sanitize-recover=all
+KIN_FUZZFLAGS := $(FUZZSAN) $(CSTD)
 KIN_HDR     := tm_kin.h
 KIN_LIB     := libtmkin.a
 KIN_LIBSAN  := libtmkin-san.a
 
-.PHONY: kin-all kin-test kin-bench kin-fuzz kin-clean kin-install
+.PHONY: kin-all kin-test kin-bench kin-fuzz kin-clean
 
 kin-all: $(KIN_LIB) $(KIN_LIBSAN)
 
 tm_kin.o: tm_kin.c $(KIN_HDR)
-	$(CC) $(KIN_CFLAGS) -c -o $@ tm_kin.c
+	$(CC) $(KIN_CFLAGS) $(DEPFLAGS) -c -o $@ tm_kin.c
 
 tm_kin.san.o: tm_kin.c $(KIN_HDR)
-	$(CC) $(KIN_CFLAGS) $(SAN) -c -o $@ tm_kin.c
+	$(CC) $(KIN_CFLAGS) $(SAN) $(DEPFLAGS) -c -o $@ tm_kin.c
 
 $(KIN_LIB): tm_kin.o
 	rm -f $@ && ar rcs $@ $^
@@ -36,16 +34,16 @@ $(KIN_LIBSAN): tm_kin.san.o
 	rm -f $@ && ar rcs $@ $^
 
 test_kin: test_kin.c $(KIN_LIB) $(KIN_HDR)
-	$(CC) $(KIN_CFLAGS) -o $@ test_kin.c $(KIN_LIB) $(KIN_CHECK) $(KIN_LIBS)
+	$(CC) $(KIN_CFLAGS) $(LDFLAGS) -o $@ test_kin.c $(KIN_LIB) $(KIN_CHECK) $(KIN_LIBS)
 
 test_kin_san: test_kin.c $(KIN_LIBSAN) $(KIN_HDR)
-	$(CC) $(KIN_CFLAGS) $(SAN) -o $@ test_kin.c $(KIN_LIBSAN) $(KIN_CHECK) $(KIN_LIBS)
+	$(CC) $(KIN_CFLAGS) $(SAN) $(LDFLAGS) -o $@ test_kin.c $(KIN_LIBSAN) $(KIN_CHECK) $(KIN_LIBS)
 
 bench_kin: bench_kin.c $(KIN_LIB) $(KIN_HDR)
-	$(CC) $(KIN_CFLAGS) -o $@ bench_kin.c $(KIN_LIB) $(KIN_LIBS)
+	$(CC) $(KIN_CFLAGS) $(LDFLAGS) -o $@ bench_kin.c $(KIN_LIB) $(KIN_LIBS)
 
 fuzz_kin: fuzz_kin.c tm_kin.c $(KIN_HDR) kin.mk
-	$(KIN_FUZZCC) $(KIN_FUZZFLAGS) -o $@ fuzz_kin.c tm_kin.c $(KIN_LIBS)
+	$(FUZZCC) $(KIN_FUZZFLAGS) -o $@ fuzz_kin.c tm_kin.c $(KIN_LIBS)
 
 # Both builds run; the status is the worse of the two.
 kin-test: test_kin test_kin_san
@@ -59,12 +57,7 @@ kin-fuzz: fuzz_kin
 	mkdir -p fuzz-kin-corpus
 	./fuzz_kin -max_total_time=$(KIN_FUZZTIME) -max_len=48 fuzz-kin-corpus
 
-kin-install: $(KIN_LIB)
-	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include
-	install -m 644 $(KIN_LIB) $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 $(KIN_HDR) $(DESTDIR)$(PREFIX)/include/
-
 kin-clean:
-	rm -f tm_kin.o tm_kin.san.o $(KIN_LIB) $(KIN_LIBSAN) test_kin test_kin_san \
+	rm -f tm_kin.o tm_kin.san.o tm_kin.d tm_kin.san.d $(KIN_LIB) $(KIN_LIBSAN) test_kin test_kin_san \
 	  bench_kin fuzz_kin
 	rm -rf fuzz-kin-corpus

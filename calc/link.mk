@@ -1,6 +1,6 @@
 # calc/link.mk: CALC (serial link, TeachMover protocol, calc.so, calc) and
-# tmsim.  Included by calc/Makefile, which defines CC, CFLAGS, WARN, SAN,
-# PREFIX and DESTDIR; every variable here is LINK_.
+# tmsim.  Included by calc/Makefile (CC, CFLAGS, WARN, SAN, DEPFLAGS from
+# ../config.mk); every variable here is LINK_.
 #
 #   calc.so        foreign library for the planner (use_foreign_library)
 #   calc           command line: ik, fk, read, move, close, reset, qdump, run
@@ -17,7 +17,7 @@
 # swipl, where ASan cannot be the first library); the unit tests compile
 # the sources again with $(SAN).
 
-LINK_CFLAGS := $(CFLAGS) $(WARN) -std=c11 -D_GNU_SOURCE -fPIC
+LINK_CFLAGS := $(CPPFLAGS) $(CFLAGS) $(WARN) $(CSTD) -fPIC
 LINK_SWIPL_CFLAGS := $(shell pkg-config --cflags swipl)
 LINK_SP_LIBS := $(shell pkg-config --libs libserialport 2>/dev/null || echo -lserialport)
 LINK_CMOCKA := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
@@ -35,31 +35,34 @@ LINK_WRAP     := $(foreach f,get_port_by_name open close free_port set_baudrate 
                    blocking_write blocking_read_next flush \
                    last_error_message free_error_message,-Wl,--wrap=sp_$(f))
 
-.PHONY: link-all link-test link-unit link-e2e link-bench link-fuzz link-clean link-install
+.PHONY: link-all link-test link-unit link-e2e link-bench link-fuzz link-clean
 
 link-all: $(LINK_PROGS)
 
 $(LINK_CORE_OBJ) tmsim_arm.o calc_main.o tmsim.o: %.o: %.c $(LINK_CORE_HDR) tmsim_arm.h
-	$(CC) $(LINK_CFLAGS) -c -o $@ $<
+	$(CC) $(LINK_CFLAGS) $(DEPFLAGS) -c -o $@ $<
+
+# The programs print the release (--version).
+calc_main.o tmsim.o: LINK_CFLAGS += $(VERSION_DEF)
 
 # SWI-Prolog.h declares pl_function_t without a prototype.
 calc_pl.o: calc_pl.c $(LINK_CORE_HDR)
-	$(CC) $(LINK_CFLAGS) -Wno-strict-prototypes $(LINK_SWIPL_CFLAGS) -c -o $@ calc_pl.c
+	$(CC) $(LINK_CFLAGS) -Wno-strict-prototypes $(LINK_SWIPL_CFLAGS) $(DEPFLAGS) -c -o $@ calc_pl.c
 
 libtmlink.a: $(LINK_CORE_OBJ)
 	rm -f $@ && ar rcs $@ $^
 
 calc.so: calc_pl.o libtmlink.a $(KIN_LIB)
-	$(CC) -shared -o $@ calc_pl.o libtmlink.a $(KIN_LIB) $(LINK_LIBS)
+	$(CC) $(LDFLAGS) -shared -o $@ calc_pl.o libtmlink.a $(KIN_LIB) $(LINK_LIBS)
 
 calc: calc_main.o libtmlink.a $(KIN_LIB)
-	$(CC) -o $@ calc_main.o libtmlink.a $(KIN_LIB) $(LINK_LIBS)
+	$(CC) $(LDFLAGS) -o $@ calc_main.o libtmlink.a $(KIN_LIB) $(LINK_LIBS)
 
 tmsim: tmsim.o tmsim_arm.o libtmlink.a $(KIN_LIB)
-	$(CC) -o $@ tmsim.o tmsim_arm.o libtmlink.a $(KIN_LIB) $(LINK_LIBS)
+	$(CC) $(LDFLAGS) -o $@ tmsim.o tmsim_arm.o libtmlink.a $(KIN_LIB) $(LINK_LIBS)
 
 # Unit tests: sources compiled again with the sanitizers.
-LINK_TCC = $(CC) $(LINK_CFLAGS) $(SAN) -o $@
+LINK_TCC = $(CC) $(LINK_CFLAGS) $(SAN) $(LDFLAGS) -o $@
 
 test_proto: test_proto.c $(LINK_CORE_SRC) $(LINK_CORE_HDR) $(KIN_LIBSAN)
 	$(LINK_TCC) test_proto.c $(LINK_CORE_SRC) $(KIN_LIBSAN) $(LINK_CMOCKA) $(LINK_LIBS)
@@ -78,7 +81,7 @@ test_calc: test_calc.c tmsim_arm.c tmsim_arm.h $(LINK_CORE_SRC) $(LINK_CORE_HDR)
 	$(LINK_TCC) test_calc.c tmsim_arm.c $(LINK_CORE_SRC) $(KIN_LIBSAN) $(LINK_CMOCKA) $(LINK_LIBS)
 
 bench_link: bench_link.c libtmlink.a $(KIN_LIB)
-	$(CC) $(LINK_CFLAGS) -o $@ bench_link.c libtmlink.a $(KIN_LIB) $(LINK_LIBS)
+	$(CC) $(LINK_CFLAGS) $(LDFLAGS) -o $@ bench_link.c libtmlink.a $(KIN_LIB) $(LINK_LIBS)
 
 # Every suite runs; the status is the worst.  Each test is bounded by timeout.
 link-test: $(LINK_TESTS) $(LINK_PROGS)
@@ -94,14 +97,12 @@ link-test: $(LINK_TESTS) $(LINK_PROGS)
 link-bench: bench_link tmsim
 	timeout 120 ./bench_link
 
-LINK_FUZZCC ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
 LINK_FUZZTIME ?= 30
 # -fno-sanitize-recover=all: undefined behaviour stops the run as a crash.
-LINK_FUZZFLAGS := -g -O1 -std=c11 -D_GNU_SOURCE -fsanitize=fuzzer,address,undefined \
-                  -fno-sanitize-recover=all
+LINK_FUZZFLAGS := $(FUZZSAN) $(CSTD)
 
 fuzz_link: fuzz_link.c tmsim_arm.c tmsim_arm.h $(LINK_CORE_SRC) $(LINK_CORE_HDR) tm_kin.c link.mk
-	$(LINK_FUZZCC) $(LINK_FUZZFLAGS) \
+	$(FUZZCC) $(LINK_FUZZFLAGS) \
 	  -o $@ fuzz_link.c tmsim_arm.c $(LINK_CORE_SRC) tm_kin.c $(LINK_LIBS)
 
 link-fuzz: fuzz_link
@@ -111,9 +112,5 @@ link-fuzz: fuzz_link
 link-clean:
 	rm -rf fuzz_link fuzz-link-corpus
 	rm -f $(LINK_PROGS) $(LINK_TESTS) bench_link libtmlink.a \
-	  $(LINK_CORE_OBJ) tmsim_arm.o calc_pl.o calc_main.o tmsim.o
+	  $(LINK_CORE_OBJ) tmsim_arm.o calc_pl.o calc_main.o tmsim.o *.d
 
-link-install: $(LINK_PROGS)
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/rvg
-	install -m 755 calc tmsim $(DESTDIR)$(PREFIX)/bin/
-	install -m 644 calc.so $(DESTDIR)$(PREFIX)/lib/rvg/

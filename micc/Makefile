@@ -7,29 +7,23 @@
 #   bench   MIC lines/s on a large generated program; IK solves/s
 #   fuzz    libFuzzer on the whole compiler for FUZZTIME seconds (60); any
 #           sanitizer report, undefined behaviour included, stops it
-#   install micc to $(DESTDIR)$(PREFIX)/bin
+#
+# Flags and the release number come from ../config.mk; installing is the
+# top-level Makefile's job.
 
-CC       ?= cc
-CFLAGS   ?= -O2 -g
-WARN     := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-# Undefined behaviour stops the program (an abort, a failed test, a fuzzer
-# crash) instead of printing a message and going on.
-SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-FUZZSAN  := -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-PREFIX   ?= /usr/local
-DESTDIR  ?=
+include ../config.mk
+
 FUZZTIME ?= 60
-FUZZCC   ?= $(shell command -v clang 2>/dev/null || command -v clang-14 2>/dev/null || echo clang)
 
 CALC     := ../calc
-MCFLAGS  := $(CFLAGS) $(WARN) -std=c11 -D_GNU_SOURCE -I$(CALC)
+MCFLAGS  := $(CPPFLAGS) $(CFLAGS) $(WARN) $(CSTD) -I$(CALC) $(DEPFLAGS)
 SRCS     := micc_buf.c micc_diag.c micc_lex.c micc_parse.c micc_code.c micc_list.c micc.c
 HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h download.h micc_out.h $(CALC)/tm_proto.h
 DL_LIBS  := $(CALC)/libtmlink.a $(shell pkg-config --libs libserialport 2>/dev/null || echo -lserialport) -lutil
 OBJS     := $(SRCS:.c=.o)
 SANOBJS  := $(SRCS:.c=.san.o)
 
-.PHONY: all test bench fuzz clean install kin
+.PHONY: all test bench fuzz clean kin
 
 all: micc micc-san
 
@@ -38,6 +32,9 @@ kin:
 
 $(CALC)/libtmkin.a $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a: kin
 
+# The driver prints the release (--version).
+micc_main.o micc_main.san.o: MCFLAGS += $(VERSION_DEF)
+
 %.o: %.c $(HDRS)
 	$(CC) $(MCFLAGS) -c -o $@ $<
 
@@ -45,17 +42,16 @@ $(CALC)/libtmkin.a $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a: kin
 	$(CC) $(MCFLAGS) $(SAN) -c -o $@ $<
 
 micc: $(OBJS) micc_main.o micc_out.o download.o $(CALC)/libtmkin.a $(CALC)/libtmlink.a
-	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_main.o micc_out.o download.o $(DL_LIBS) $(CALC)/libtmkin.a -lm
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(OBJS) micc_main.o micc_out.o download.o $(DL_LIBS) $(CALC)/libtmkin.a -lm
 
 micc-san: $(SANOBJS) micc_main.san.o micc_out.san.o download.san.o $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $(SANOBJS) micc_main.san.o micc_out.san.o download.san.o $(DL_LIBS) $(CALC)/libtmkin-san.a -lm
+	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $(SANOBJS) micc_main.san.o micc_out.san.o download.san.o $(DL_LIBS) $(CALC)/libtmkin-san.a -lm
 
 micc_bench: $(OBJS) micc_bench.o $(CALC)/libtmkin.a
-	$(CC) $(CFLAGS) -o $@ $(OBJS) micc_bench.o $(CALC)/libtmkin.a -lm
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(OBJS) micc_bench.o $(CALC)/libtmkin.a -lm
 
 micc_fuzz: $(SRCS) micc_fuzz.c $(HDRS) $(CALC)/tm_kin.c
-	$(FUZZCC) -g -O1 -std=c11 -D_GNU_SOURCE -I$(CALC) \
-	  $(FUZZSAN) -o $@ $(SRCS) micc_fuzz.c $(CALC)/tm_kin.c -lm
+	$(FUZZCC) $(FUZZSAN) $(CSTD) -I$(CALC) -o $@ $(SRCS) micc_fuzz.c $(CALC)/tm_kin.c -lm
 
 # Both builds run every test; the status is the worse of the two.
 test: micc micc-san
@@ -85,10 +81,9 @@ fuzz: micc_fuzz
 	UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1 \
 	  ./micc_fuzz -max_total_time=$(FUZZTIME) -max_len=4096 -timeout=5 fuzz-corpus
 
-install: micc
-	install -d $(DESTDIR)$(PREFIX)/bin
-	install -m 755 micc $(DESTDIR)$(PREFIX)/bin/micc
-
 clean:
-	rm -f *.o micc micc-san micc_bench micc_fuzz
+	rm -f *.o *.d micc micc-san micc_bench micc_fuzz
 	rm -rf fuzz-corpus crash-* leak-* timeout-* oom-*
+
+# Header dependencies, written by -MMD beside each object.
+-include $(wildcard *.d)

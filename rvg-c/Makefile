@@ -3,26 +3,31 @@
 #   make test       unit tests (ASan/UBSan), peer conformance, robot corpus
 #   make bench      words/s and ns/word, robot and peer grammars, vs a DCG
 #   make fuzz       libFuzzer on the grammar/lexicon loaders (FUZZ_TIME s)
-#   make install    PREFIX/DESTDIR honoured
+#
+# Flags and the release number come from ../config.mk; installing is the
+# top-level Makefile's job.  Objects: NAME.o plain, NAME.san.o under the
+# sanitizers (rvg-asan, test_unit); -MMD writes their header dependencies.
 
-CC      ?= cc
-CFLAGS  ?= -O2 -g
-WARN    := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-PREFIX  ?= /usr/local
-DESTDIR ?=
+include ../config.mk
+
+# SWI-Prolog's headers are system headers here: their old-style
+# prototypes are not ours to warn about.  libswipl.so.9 is in the default
+# library path on Debian (swi-prolog-core), so no rpath.
 SWIPL_CFLAGS := $(patsubst -I%,-isystem %,$(shell pkg-config --cflags swipl))
-SWIPL_LIBS   := $(shell pkg-config --libs swipl) -Wl,-rpath,$(shell pkg-config --variable=libdir swipl)
+SWIPL_LIBS   := $(shell pkg-config --libs swipl)
 EDIT_LIBS    := -ledit
 FUZZ_TIME ?= 60
-CLANG   ?= $(shell command -v clang || command -v clang-14 || echo clang)
 PEER    ?= ../../shared/peer-rvg
 
 CORE    := vec.c file.c scan.c syn.c lex.c parse.c
 APP     := $(CORE) plan.c shell.c edit.c main.c
 HDRS    := $(wildcard *.h)
+RCFLAGS := $(CPPFLAGS) $(CFLAGS) $(WARN) $(CSTD) $(SWIPL_CFLAGS) $(DEPFLAGS)
+APP_OBJ := $(APP:.c=.o)
+APP_SAN := $(APP:.c=.san.o)
+CORE_SAN := $(CORE:.c=.san.o)
 
-.PHONY: all test bench fuzz clean install unit conformance corpus e2e
+.PHONY: all test bench fuzz clean unit conformance corpus e2e
 
 all: rvg ../prolog/rvg.qlf
 
@@ -35,14 +40,23 @@ PLSRC := $(wildcard ../prolog/*.pl)
 	swipl -q -g "create_prolog_flag(rvg_embedded, true, []), qcompile('../prolog/pragma', [include(user)])" -t halt
 	mv ../prolog/pragma.qlf $@
 
-rvg: $(APP) $(HDRS)
-	$(CC) $(CFLAGS) $(WARN) $(SWIPL_CFLAGS) -o $@ $(APP) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
+# main.c prints the release (--version).
+main.o main.san.o: RCFLAGS += $(VERSION_DEF)
 
-rvg-asan: $(APP) $(HDRS)
-	$(CC) -O1 -g $(WARN) $(SAN) $(SWIPL_CFLAGS) -o $@ $(APP) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
+%.o: %.c
+	$(CC) $(RCFLAGS) -c -o $@ $<
 
-test_unit: test_unit.c $(CORE) $(HDRS)
-	$(CC) -O1 -g $(WARN) $(SAN) -o $@ test_unit.c $(CORE) -lcmocka -lm
+%.san.o: %.c
+	$(CC) $(RCFLAGS) -O1 $(SAN) -c -o $@ $<
+
+rvg: $(APP_OBJ)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(APP_OBJ) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
+
+rvg-asan: $(APP_SAN)
+	$(CC) -O1 -g $(SAN) $(LDFLAGS) -o $@ $(APP_SAN) $(SWIPL_LIBS) $(EDIT_LIBS) -lm
+
+test_unit: test_unit.san.o $(CORE_SAN)
+	$(CC) -O1 -g $(SAN) $(LDFLAGS) -o $@ test_unit.san.o $(CORE_SAN) -lcmocka -lm
 
 # The C tests run under ASan/UBSan.  The embedded SWI-Prolog keeps its
 # heap until exit, so runs of rvg-asan set ASAN_OPTIONS=detect_leaks=0.
@@ -57,8 +71,8 @@ test: test_unit rvg-asan rvg
 	if [ $$st = 0 ]; then echo "rvg-c: all tests passed"; else echo "rvg-c: TESTS FAILED"; fi; \
 	exit $$st
 
-bench_rvg: bench.c $(CORE) $(HDRS)
-	$(CC) -O2 -g $(WARN) -o $@ bench.c $(CORE) -lm
+bench_rvg: bench.o $(CORE:.c=.o)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ bench.o $(CORE:.c=.o) -lm
 
 # Both strategies on the robot corpus and the peer sentences, then the
 # same robot corpus (the same tokens) through an equivalent SWI-Prolog
@@ -78,20 +92,20 @@ bench: bench_rvg
 
 # Sentence to first @STEP byte on the serial line, and start-up, of rvg
 # against the planner's own toplevel (tmsim behind a pty of its own).
-bench_seam: bench_seam.c
-	$(CC) -O2 -g $(WARN) -o $@ bench_seam.c -lm
+bench_seam: bench_seam.o
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ bench_seam.o -lm
 
 fuzz_load: fuzz_load.c $(CORE) $(HDRS)
-	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_load.c $(CORE) -lm
+	$(FUZZCC) $(FUZZSAN) $(CSTD) -o $@ fuzz_load.c $(CORE) -lm
 
 # Seeds: the robot grammar+lexicon, the peer pair if present, and small
 # hand-made files; FUZZ_TIME bounds the run (seconds).
 fuzz_sent: fuzz_sent.c $(CORE) $(HDRS)
-	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ fuzz_sent.c $(CORE) -lm
+	$(FUZZCC) $(FUZZSAN) $(CSTD) -o $@ fuzz_sent.c $(CORE) -lm
 
 # The C-to-Prolog boundary: any line through plan.c into Pragma.
 fuzz_seam: fuzz_seam.c plan.c $(CORE) $(HDRS)
-	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(SWIPL_CFLAGS) -o $@ fuzz_seam.c plan.c $(CORE) $(SWIPL_LIBS) -lm
+	$(FUZZCC) $(FUZZSAN) $(CSTD) $(SWIPL_CFLAGS) -o $@ fuzz_seam.c plan.c $(CORE) $(SWIPL_LIBS) -lm
 
 fuzz: fuzz_load fuzz_sent fuzz_seam
 	mkdir -p fuzz-corpus fuzz-sent-corpus
@@ -104,13 +118,9 @@ fuzz: fuzz_load fuzz_sent fuzz_seam
 	mkdir -p fuzz-seam-corpus && cp fuzz-sent-corpus/* fuzz-seam-corpus/
 	ASAN_OPTIONS=detect_leaks=0 ./fuzz_seam -max_total_time=$(FUZZ_TIME) -max_len=512 -timeout=10 fuzz-seam-corpus
 
-install: rvg ../prolog/rvg.qlf
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/rvg/lexicon $(DESTDIR)$(PREFIX)/share/rvg/prolog
-	install -m 755 rvg $(DESTDIR)$(PREFIX)/bin/rvg
-	install -m 644 ../lexicon/robot.syn ../lexicon/robot.lex $(DESTDIR)$(PREFIX)/share/rvg/lexicon/
-	install -m 644 ../prolog/*.pl $(DESTDIR)$(PREFIX)/share/rvg/prolog/
-	if [ -f ../prolog/rvg.qlf ]; then install -m 644 ../prolog/rvg.qlf $(DESTDIR)$(PREFIX)/share/rvg/prolog/; fi
-
 clean:
-	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent fuzz_seam *.o ../prolog/rvg.qlf ../prolog/pragma.qlf
+	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent fuzz_seam *.o *.d ../prolog/rvg.qlf ../prolog/pragma.qlf
 	rm -rf fuzz-corpus fuzz-sent-corpus fuzz-seam-corpus crash-* leak-* timeout-* oom-*
+
+# Header dependencies, written by -MMD beside each object.
+-include $(wildcard *.d)

@@ -20,7 +20,7 @@
 ** next; every wait is bounded (10 s), every child is killed and every
 ** temporary file removed on every way out.
 */
-#define _GNU_SOURCE
+/* _GNU_SOURCE comes from ../config.mk (CSTD). */
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
