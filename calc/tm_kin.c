@@ -91,12 +91,12 @@ static int bad_double(double v)
 static tm_status pose_angles(const tm_consts *k, const tm_pose *p, angles *a)
 {
   double P = p->pitch * DEG, R = p->roll * DEG;
-  double r0, z0, beta, alpha;
+  double r0, z0, beta, alpha, sp, cp;
   a->t[0] = atan2(p->y, p->x);
-  a->rr = hypot(p->x, p->y);
-  r0 = a->rr - k->ll * cos(P);
-  z0 = p->z - k->ll * sin(P) - k->h;
-  a->d = hypot(r0, z0);
+  sincos(P, &sp, &cp);
+  r0 = a->rr - k->ll * cp;
+  z0 = p->z - k->ll * sp - k->h;
+  a->d = sqrt(r0 * r0 + z0 * z0);    /* finite and small: no hypot needed */
   if (a->d > 2 * k->l)
     return TM_ERR_REACH;
   beta = atan2(z0, r0);
@@ -108,38 +108,47 @@ static tm_status pose_angles(const tm_consts *k, const tm_pose *p, angles *a)
   return TM_OK;
 }
 
-tm_status tm_ik_check_with(const tm_consts *k, const tm_pose *p)
+/* The range checks, and the joint angles they need, computed once: the
+** solve uses the angles of the check that admitted the pose. */
+static tm_status checked_angles(const tm_consts *k, const tm_pose *p, angles *a)
 {
-  angles a;
   double sh, el, pr, ro;
   if (k == NULL || p == NULL)
     return TM_ERR_ARG;
   if (bad_double(p->x) || bad_double(p->y) || bad_double(p->z) ||
       bad_double(p->pitch) || bad_double(p->roll) || bad_double(p->grip))
     return TM_ERR_ARG;
-  if (hypot(p->x, p->y) > TM_REACH_MAX + EPS)
+  /* a huge x or y overflows to inf, which is beyond reach all the same */
+  a->rr = sqrt(p->x * p->x + p->y * p->y);
+  if (a->rr > TM_REACH_MAX + EPS)
     return TM_ERR_REACH;
-  if (pose_angles(k, p, &a) != TM_OK)
+  if (pose_angles(k, p, a) != TM_OK)
     return TM_ERR_REACH;
-  if (a.rr < TM_BODY_MIN - EPS && p->z < TM_BODY_ZMAX)
+  if (a->rr < TM_BODY_MIN - EPS && p->z < TM_BODY_ZMAX)
     return TM_ERR_BODY;
-  if (fabs(a.t[0] / DEG) > TM_BASE_MAX + EPS)
+  if (fabs(a->t[0] / DEG) > TM_BASE_MAX + EPS)
     return TM_ERR_BASE;
-  sh = a.t[1] / DEG;
+  sh = a->t[1] / DEG;
   if (sh < TM_SHOULDER_MIN - EPS || sh > TM_SHOULDER_MAX + EPS)
     return TM_ERR_SHOULDER;
-  el = (a.t[2] - a.t[1]) / DEG;
+  el = (a->t[2] - a->t[1]) / DEG;
   if (el < TM_ELBOW_MIN - EPS || el > TM_ELBOW_MAX + EPS)
     return TM_ERR_ELBOW;
-  pr = p->pitch - a.t[2] / DEG;           /* hand relative to the forearm */
+  pr = p->pitch - a->t[2] / DEG;          /* hand relative to the forearm */
   if (fabs(pr) > TM_PITCH_MAX + EPS)
     return TM_ERR_PITCH;
-  ro = p->roll + a.t[0] / DEG;            /* what the wrist cables see */
+  ro = p->roll + a->t[0] / DEG;           /* what the wrist cables see */
   if (fabs(ro) > TM_ROLL_MAX + EPS)
     return TM_ERR_ROLL;
   if (p->grip < TM_GRIP_MIN - EPS || p->grip > TM_GRIP_MAX + EPS)
     return TM_ERR_GRIP;
   return TM_OK;
+}
+
+tm_status tm_ik_check_with(const tm_consts *k, const tm_pose *p)
+{
+  angles a;
+  return checked_angles(k, p, &a);
 }
 
 tm_status tm_ik_solve_with(const tm_consts *k, const tm_pose *p, tm_steps *out)
@@ -148,12 +157,11 @@ tm_status tm_ik_solve_with(const tm_consts *k, const tm_pose *p, tm_steps *out)
   tm_steps s;
   long raw[TM_NMOTORS];
   int i;
-  tm_status st = tm_ik_check_with(k, p);
+  tm_status st = checked_angles(k, p, &a);
   if (st != TM_OK)
     return st;
   if (out == NULL)
     return TM_ERR_ARG;
-  (void)pose_angles(k, p, &a);   /* cannot fail: the check passed */
   for (i = 0; i < 5; i++)
     raw[i] = k->nearest ? tm_round_home(k->c[i] * a.t[i]) : tm_round_raw(k->c[i] * a.t[i]);
   raw[5] = raw[2] + (k->nearest ? tm_round_home(k->c[5] * p->grip)
@@ -171,12 +179,11 @@ tm_status tm_ik_raw_with(const tm_consts *k, const tm_pose *p, double raw[TM_NMO
 {
   angles a;
   int i;
-  tm_status st = tm_ik_check_with(k, p);
+  tm_status st = checked_angles(k, p, &a);
   if (st != TM_OK)
     return st;
   if (raw == NULL)
     return TM_ERR_ARG;
-  (void)pose_angles(k, p, &a);
   for (i = 0; i < 5; i++)
     raw[i] = k->c[i] * a.t[i];
   raw[5] = raw[2] + k->c[5] * p->grip;
@@ -185,17 +192,21 @@ tm_status tm_ik_raw_with(const tm_consts *k, const tm_pose *p, double raw[TM_NMO
 
 tm_status tm_fk_raw_with(const tm_consts *k, const double raw[TM_NMOTORS], tm_pose *out)
 {
-  double t[5], P, rr;
+  double t[5], P, rr, s0, c0, s1, c1, s2, c2, sp, cp;
   int i;
   if (k == NULL || raw == NULL || out == NULL)
     return TM_ERR_ARG;
   for (i = 0; i < 5; i++)
     t[i] = raw[i] / k->c[i];
   P = (t[3] + t[4]) / 2;
-  rr = k->l * cos(t[1]) + k->l * cos(t[2]) + k->ll * cos(P);
-  out->x = rr * cos(t[0]);
-  out->y = rr * sin(t[0]);
-  out->z = k->h + k->l * sin(t[1]) + k->l * sin(t[2]) + k->ll * sin(P);
+  sincos(t[0], &s0, &c0);
+  sincos(t[1], &s1, &c1);
+  sincos(t[2], &s2, &c2);
+  sincos(P, &sp, &cp);
+  rr = k->l * c1 + k->l * c2 + k->ll * cp;
+  out->x = rr * c0;
+  out->y = rr * s0;
+  out->z = k->h + k->l * s1 + k->l * s2 + k->ll * sp;
   out->pitch = P / DEG;
   out->roll = ((t[4] - t[3]) / 2 - t[0]) / DEG;
   out->grip = (raw[5] - raw[2]) / k->c[5];
