@@ -16,8 +16,6 @@
 #include "micc_buf.h"
 #include "micc_diag.h"
 
-#define MICC_VERSION "1.0"
-
 /* Exit statuses of micc (and of micc_compile). */
 #define MICC_EXIT_OK     0    /* compiled cleanly, both files written */
 #define MICC_EXIT_ERRORS 1    /* errors in the program: listing only */

@@ -1,7 +1,8 @@
 /*
 ** micc_main.c: the micc command: options, files, exit status.
 **
-**   micc [-l LISTING] [-o OPCODES] FILE.mic
+**   micc [-v] [-l LISTING] [-o OPCODES] [--download PORT] FILE.mic
+**   micc --help | --version
 **
 ** Everything that touches the file system lives here and in micc_out.c;
 ** compiling is micc_compile()'s job.  The outputs are checked and their
@@ -34,12 +35,19 @@ typedef struct micc_opts {
   const char *download;   /* --download: port to write the program to, or NULL */
 } micc_opts;
 
+#ifndef RVG_VERSION
+#error "RVG_VERSION is the release (VERSION in the top-level Makefile): build with make"
+#endif
+
 static const char *const progname = "micc";   /* in every message */
+
+enum { OPT_DOWNLOAD = 256 };   /* long-only options: above every char */
 
 static void usage(FILE *f)
 {
   fprintf(f,
-    "usage: %s [-v] [-l LISTING] [-o OPCODES] FILE.mic\n"
+    "usage: %s [-v] [-l LISTING] [-o OPCODES] [--download=PORT] FILE.mic\n"
+    "       %s --help | --version\n"
     "Compile a MIC program for the Microbot TeachMover.\n"
     "  -l, --listing=FILE  write the listing to FILE (default FILE.lst; - = stdout)\n"
     "  -o, --opcodes=FILE  write the opcodes to FILE (default FILE.opc; - = stdout)\n"
@@ -50,8 +58,46 @@ static void usage(FILE *f)
     "  -V, --version       show the version\n"
     "Exit status: 0 compiled, 1 errors in the program (listing written,\n"
     "no opcode file), 2 bad usage, a file that cannot be read or written, or\n"
-    "an output refused: not a regular file, the input, or the other output.\n",
-    progname);
+    "an output refused: not a regular file, the input, or the other output;\n"
+    "3 compiled, but the download failed.  See micc(1) and mic(5).\n",
+    progname, progname);
+}
+
+/* The message for what getopt_long refused (c is ':' or '?').  A long
+** option is named by argv[optind - 1]; a short one by optopt (it may sit
+** in a cluster, "-vx").  Long-only options have values above 255, so a
+** long option given an argument it does not take ("--verbose=x", optopt
+** its value) is told from an unknown short one.  Names may be cut short
+** ("--verb"), so a prefix of two names is called ambiguous. */
+static void bad_option(int c, char *const *argv, const struct option *longopts)
+{
+  const char *arg = argv[optind - 1];
+  size_t n = strcspn(arg, "=");
+  int i, matches = 0, noarg = 0;
+  for (i = 0; longopts[i].name; i++)
+    noarg |= longopts[i].has_arg == no_argument && longopts[i].val == optopt;
+  if (c == ':' && strncmp(arg, "--", 2) == 0)
+    fprintf(stderr, "%s: option '%s' needs an argument\n", progname, arg);
+  else if (c == ':')
+    fprintf(stderr, "%s: option '-%c' needs an argument\n", progname, optopt);
+  else if (optopt && noarg && strncmp(arg, "--", 2) == 0)
+    fprintf(stderr, "%s: option '%.*s' takes no argument\n", progname, (int)n, arg);
+  else if (optopt)
+    fprintf(stderr, "%s: unknown option '-%c'\n", progname, optopt);
+  else {
+    for (i = 0; longopts[i].name; i++)
+      matches += strncmp(longopts[i].name, arg + 2, n - 2) == 0;
+    if (matches > 1) {
+      fprintf(stderr, "%s: option '%.*s' is ambiguous:", progname, (int)n, arg);
+      for (i = 0; longopts[i].name; i++)
+        if (strncmp(longopts[i].name, arg + 2, n - 2) == 0)
+          fprintf(stderr, " --%s", longopts[i].name);
+      fputc('\n', stderr);
+    } else {
+      fprintf(stderr, "%s: unknown option '%.*s'\n", progname, (int)n, arg);
+    }
+  }
+  fprintf(stderr, "Try '%s --help' for more information.\n", progname);
 }
 
 /* Parse argv into *o; returns -1 to go on, else the exit status. */
@@ -61,7 +107,7 @@ static int parse_options(int argc, char **argv, micc_opts *o)
     { "listing", required_argument, NULL, 'l' },
     { "opcodes", required_argument, NULL, 'o' },
     { "verbose", no_argument,       NULL, 'v' },
-    { "download", required_argument, NULL, 'D' },
+    { "download", required_argument, NULL, OPT_DOWNLOAD },
     { "help",    no_argument,       NULL, 'h' },
     { "version", no_argument,       NULL, 'V' },
     { NULL, 0, NULL, 0 }
@@ -74,26 +120,17 @@ static int parse_options(int argc, char **argv, micc_opts *o)
     case 'l': o->listing = optarg; break;
     case 'o': o->opcodes = optarg; break;
     case 'v': o->verbose = 1; break;
-    case 'D': o->download = optarg; break;
+    case OPT_DOWNLOAD: o->download = optarg; break;
     case 'h': usage(stdout); return MICC_EXIT_OK;
-    case 'V': printf("micc %s\n", MICC_VERSION); return MICC_EXIT_OK;
-    case ':':
-      fprintf(stderr, "%s: option '%s' needs an argument\n", progname, argv[optind - 1]);
-      usage(stderr);
-      return MICC_EXIT_USAGE;
+    case 'V': printf("%s (RVG System) %s\n", progname, RVG_VERSION); return MICC_EXIT_OK;
     default:
-      if (optopt)
-        fprintf(stderr, "%s: unknown option '-%c'\n", progname, optopt);
-      else
-        fprintf(stderr, "%s: unknown option '%s'\n", progname, argv[optind - 1]);
-      usage(stderr);
+      bad_option(c, argv, longopts);
       return MICC_EXIT_USAGE;
     }
   }
   if (optind != argc - 1) {
-    fprintf(stderr, "%s: %s\n", progname,
-            optind >= argc ? "no input file" : "more than one input file");
-    usage(stderr);
+    fprintf(stderr, "%s: %s\nTry '%s --help' for more information.\n", progname,
+            optind >= argc ? "no input file" : "more than one input file", progname);
     return MICC_EXIT_USAGE;
   }
   o->input = argv[optind];

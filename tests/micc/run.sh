@@ -101,6 +101,46 @@ check "pos/steps126: 126 lines" [ "$(wc -l < "$T/s.opc")" -eq 126 ]
 "$MICC" --help >/dev/null 2>&1;          check "usage: --help -> 0" [ $? -eq 0 ]
 "$MICC" --version >/dev/null 2>&1;       check "usage: --version -> 0" [ $? -eq 0 ]
 "$MICC" -h 2>/dev/null | grep -q '^usage: micc' ; check "usage: -h text" [ $? -eq 0 ]
+# --help and --version on stdout, nothing on stderr; the release is the
+# top-level Makefile's VERSION
+"$MICC" --help >"$T/help.out" 2>"$T/help.err"
+check "usage: --help on stdout" grep -q '^usage: micc ' "$T/help.out"
+check "usage: --help writes nothing on stderr" [ ! -s "$T/help.err" ]
+check "usage: --help names every long option" \
+  [ "$(grep -o -- '--[a-z][a-z-]*' "$T/help.out" | sort -u | tr '\n' ' ')" = "--download --help --listing --opcodes --verbose --version " ]
+release=$(sed -n 's/^VERSION *:= *//p' "$HERE/../../Makefile")
+"$MICC" --version >"$T/version.out" 2>"$T/version.err"
+check "usage: --version is 'micc (RVG System) $release'" \
+  [ "$(cat "$T/version.out")" = "micc (RVG System) $release" ]
+check "usage: --version writes nothing on stderr" [ ! -s "$T/version.err" ]
+check "usage: -V is --version" [ "$("$MICC" -V 2>&1)" = "micc (RVG System) $release" ]
+# bad usage: exit 2, the reason on stderr after "micc: ", nothing on stdout
+usage_err() {   # usage_err WANT-FIRST-LINE ARGS...
+  want=$1; shift
+  "$MICC" "$@" >"$T/bad.out" 2>"$T/bad.err"
+  rc=$?
+  check "usage: micc $* -> 2 (not $rc)" [ $rc -eq 2 ]
+  check "usage: micc $*: '$want' (got '$(head -1 "$T/bad.err")')" [ "$(head -1 "$T/bad.err")" = "$want" ]
+  check "usage: micc $*: points to --help" grep -qx "Try 'micc --help' for more information." "$T/bad.err"
+  check "usage: micc $*: nothing on stdout" [ ! -s "$T/bad.out" ]
+}
+usage_err "micc: unknown option '--bogus'" --bogus a.mic
+usage_err "micc: unknown option '--bogus'" --bogus=1 a.mic
+usage_err "micc: unknown option '-x'" -x a.mic
+usage_err "micc: unknown option '-x'" -vx a.mic
+usage_err "micc: unknown option '-x'" --verbose -xv a.mic
+usage_err "micc: option '-l' needs an argument" a.mic -l
+usage_err "micc: option '--opcodes' needs an argument" a.mic --opcodes
+usage_err "micc: option '--download' needs an argument" a.mic --download
+usage_err "micc: option '--verbose' takes no argument" --verbose=yes a.mic
+usage_err "micc: option '--v' is ambiguous: --verbose --version" --v a.mic
+usage_err "micc: no input file"
+usage_err "micc: more than one input file" a.mic b.mic
+# long options may be cut short, and take "=VALUE" or the next argument
+"$MICC" --verb --list "$T/ab.lst" --opc="$T/ab.opc" "$GOLD/appendix_c.mic" 2>"$T/ab.err"
+check "usage: --verb --list F --opc=F -> 0" [ $? -eq 0 ]
+check "usage: --opc=F wrote the opcodes" cmp -s "$GOLD/appendix_e.opc" "$T/ab.opc"
+check "usage: --verb said what was written" grep -q "^micc: .*appendix_c.mic: 42 steps; wrote $T/ab.lst and $T/ab.opc" "$T/ab.err"
 mkdir "$T/u"
 cp "$GOLD/appendix_c.mic" "$T/u/moves.mic"
 (cd "$T/u" && "$MICC" moves.mic 2>/dev/null)
