@@ -68,6 +68,7 @@ test: test_unit rvg-asan rvg
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/corpus.sh ./rvg-asan backtrack || st=1; \
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/e2e.sh ./rvg-asan || st=1; \
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/requests.sh ./rvg-asan || st=1; \
+	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/cli.sh ./rvg-asan || st=1; \
 	if [ $$st = 0 ]; then echo "rvg-c: all tests passed"; else echo "rvg-c: TESTS FAILED"; fi; \
 	exit $$st
 

@@ -6,12 +6,52 @@
 ** -c runs sentences in order; `rvg edit` is the grammar Editor.  This file
 ** only decides which of those runs and with what; the work is in parse.c,
 ** plan.c (the seam to Pragma, prolog/pragma.pl), shell.c and edit.c.
+** The options are a table for getopt_long: long names may be cut short
+** while they stay unambiguous, and take "--name=VALUE" or "--name VALUE".
+** Exit status: 0 done, 1 a sentence failed (or a grammar that does not
+** load, with --syntax-only and edit), 2 bad usage or the shell could not
+** start (shell.c).
 */
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "parse.h"
 #include "shell.h"
+
+#ifndef RVG_VERSION
+#error "RVG_VERSION is the release (VERSION in the top-level Makefile): build with make"
+#endif
+
+static const char *const progname = "rvg";   /* in every message */
+
+/* Long-only options: values above every char (see bad_option). */
+enum {
+  OPT_SYNTAX = 256, OPT_GRAMMAR, OPT_LEXICON, OPT_STRATEGY, OPT_TRACE,
+  OPT_PORT, OPT_PLANNER, OPT_GOALS, OPT_QUIET, OPT_RESET, OPT_WORLD,
+  OPT_ECHO, OPT_PROLOG, OPT_YES, OPT_NO
+};
+
+static const struct option longopts[] = {
+  { "syntax-only", no_argument,       NULL, OPT_SYNTAX },
+  { "grammar",     required_argument, NULL, OPT_GRAMMAR },
+  { "lexicon",     required_argument, NULL, OPT_LEXICON },
+  { "strategy",    required_argument, NULL, OPT_STRATEGY },
+  { "trace",       no_argument,       NULL, OPT_TRACE },
+  { "port",        required_argument, NULL, OPT_PORT },
+  { "planner",     required_argument, NULL, OPT_PLANNER },
+  { "goals",       no_argument,       NULL, OPT_GOALS },
+  { "quiet",       no_argument,       NULL, OPT_QUIET },
+  { "reset",       no_argument,       NULL, OPT_RESET },
+  { "world",       required_argument, NULL, OPT_WORLD },
+  { "echo",        no_argument,       NULL, OPT_ECHO },
+  { "prolog",      no_argument,       NULL, OPT_PROLOG },
+  { "yes",         no_argument,       NULL, OPT_YES },
+  { "no",          no_argument,       NULL, OPT_NO },
+  { "help",        no_argument,       NULL, 'h' },
+  { "version",     no_argument,       NULL, 'V' },
+  { NULL, 0, NULL, 0 }
+};
 
 static void usage(FILE *f)
 {
@@ -20,10 +60,13 @@ static void usage(FILE *f)
     "       rvg [options] -c SENTENCE ...  run sentences, exit 1 if one fails\n"
     "       rvg --syntax-only --grammar G.syn --lexicon G.lex [--strategy backtrack|queue]\n"
     "       rvg edit [--grammar G.syn --lexicon G.lex]\n"
+    "       rvg --help | --version\n"
     "options:\n"
+    "  -c SENTENCE        run SENTENCE (repeat -c for more, run in order)\n"
     "  --grammar FILE     grammar (.syn); default: the robot grammar\n"
     "  --lexicon FILE     lexicon (.lex); default: the robot lexicon\n"
     "  --strategy S       backtrack (reference) or queue (thesis); default queue\n"
+    "  --syntax-only      parse standard input's lines, print the result lines\n"
     "  --trace            show CSSR and CPSR as the parse proceeds\n"
     "  --port PORT        connect the robot on PORT (planner connected(yes))\n"
     "  --planner FILE     planner.pl to load (default: found near rvg)\n"
@@ -33,52 +76,113 @@ static void usage(FILE *f)
     "  --world FILE       start from a world file (planner initialize/1)\n"
     "  --echo             print each sentence (\"> ...\") before its output\n"
     "  --prolog           let lines starting \"?-\" run as planner goals (any Prolog)\n"
-    "  --yes / --no       answer the system's own questions yes / no\n");
+    "  --yes / --no       answer the system's own questions yes / no\n"
+    "  -h, --help         show this help\n"
+    "  -V, --version      show the version\n"
+    "Exit status: 0 done, 1 a sentence failed, 2 bad usage or the shell could\n"
+    "not start.  See rvg(1).\n");
+}
+
+/* The message for what getopt_long refused (c is ':' or '?').  A long
+** option is named by argv[optind - 1]; a short one by optopt (it may sit
+** in a cluster).  Long-only options have values above 255, so a long
+** option given an argument it does not take ("--quiet=x", optopt its
+** value) is told from an unknown short one.  A prefix of two names
+** ("--p") is ambiguous. */
+static void bad_option(int c, char *const *argv)
+{
+  const char *arg = argv[optind - 1];
+  size_t n = strcspn(arg, "=");
+  int i, matches = 0, noarg = 0;
+  for (i = 0; longopts[i].name; i++)
+    noarg |= longopts[i].has_arg == no_argument && longopts[i].val == optopt;
+  if (c == ':' && strncmp(arg, "--", 2) == 0)
+    fprintf(stderr, "%s: option '%s' needs an argument\n", progname, arg);
+  else if (c == ':')
+    fprintf(stderr, "%s: option '-%c' needs an argument\n", progname, optopt);
+  else if (optopt && noarg && strncmp(arg, "--", 2) == 0)
+    fprintf(stderr, "%s: option '%.*s' takes no argument\n", progname, (int)n, arg);
+  else if (optopt)
+    fprintf(stderr, "%s: unknown option '-%c'\n", progname, optopt);
+  else {
+    for (i = 0; longopts[i].name; i++)
+      matches += strncmp(longopts[i].name, arg + 2, n - 2) == 0;
+    if (matches > 1) {
+      fprintf(stderr, "%s: option '%.*s' is ambiguous:", progname, (int)n, arg);
+      for (i = 0; longopts[i].name; i++)
+        if (strncmp(longopts[i].name, arg + 2, n - 2) == 0)
+          fprintf(stderr, " --%s", longopts[i].name);
+      fputc('\n', stderr);
+    } else {
+      fprintf(stderr, "%s: unknown option '%.*s'\n", progname, (int)n, arg);
+    }
+  }
+  fprintf(stderr, "Try '%s --help' for more information.\n", progname);
+}
+
+/* Parse argv into *o (after "edit", if that came first); -1 to go on,
+** else the exit status. */
+static int parse_options(int argc, char **argv, rvg_options *o)
+{
+  int c;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":c:hV", longopts, NULL)) != -1) {
+    switch (c) {
+    case 'c': {
+      char **nc = realloc(o->cmds, sizeof(char *) * (size_t)(o->ncmds + 1));
+      if (!nc) { fprintf(stderr, "%s: out of memory\n", progname); return 2; }
+      o->cmds = nc;
+      o->cmds[o->ncmds++] = optarg;
+      break;
+    }
+    case OPT_SYNTAX: o->syntax_only = 1; break;
+    case OPT_GRAMMAR: o->grammar = optarg; break;
+    case OPT_LEXICON: o->lexicon = optarg; break;
+    case OPT_PLANNER: o->planner = optarg; break;
+    case OPT_PORT: o->port = optarg; break;
+    case OPT_STRATEGY:
+      if (!strcmp(optarg, "backtrack")) o->strategy = RVG_BACKTRACK;
+      else if (!strcmp(optarg, "queue")) o->strategy = RVG_QUEUE;
+      else {
+        fprintf(stderr, "%s: unknown strategy '%s' (backtrack or queue)\n", progname, optarg);
+        return 2;
+      }
+      break;
+    case OPT_TRACE: o->trace = 1; break;
+    case OPT_GOALS: o->goals = 1; break;
+    case OPT_QUIET: o->quiet = 1; break;
+    case OPT_RESET: o->reset = 1; break;
+    case OPT_ECHO: o->echo = 1; break;
+    case OPT_PROLOG: o->prolog = 1; break;
+    case OPT_WORLD: o->world = optarg; break;
+    case OPT_YES: o->answer = 'y'; break;
+    case OPT_NO: o->answer = 'n'; break;
+    case 'h': usage(stdout); return 0;
+    case 'V': printf("%s (RVG System) %s\n", progname, RVG_VERSION); return 0;
+    default: bad_option(c, argv); return 2;
+    }
+  }
+  if (optind < argc) {
+    fprintf(stderr, "%s: unexpected argument '%s' (a sentence goes after -c)\n"
+            "Try '%s --help' for more information.\n", progname, argv[optind], progname);
+    return 2;
+  }
+  return -1;
 }
 
 int main(int argc, char **argv)
 {
   rvg_options o;
+  int rc, skip = 0;
   memset(&o, 0, sizeof o);
   o.strategy = RVG_QUEUE;
   o.argv0 = argv[0];
-  int i = 1;
-  if (argc > 1 && strcmp(argv[1], "edit") == 0) { o.edit = 1; i = 2; }
-  for (; i < argc; i++) {
-    const char *a = argv[i];
-    const char *next = i + 1 < argc ? argv[i + 1] : NULL;
-#define NEED() do { if (!next) { fprintf(stderr, "rvg: %s needs an argument\n", a); return 2; } i++; } while (0)
-    if (!strcmp(a, "--syntax-only")) o.syntax_only = 1;
-    else if (!strcmp(a, "--grammar")) { NEED(); o.grammar = next; }
-    else if (!strcmp(a, "--lexicon")) { NEED(); o.lexicon = next; }
-    else if (!strcmp(a, "--planner")) { NEED(); o.planner = next; }
-    else if (!strcmp(a, "--port")) { NEED(); o.port = next; }
-    else if (!strcmp(a, "--strategy")) {
-      NEED();
-      if (!strcmp(next, "backtrack")) o.strategy = RVG_BACKTRACK;
-      else if (!strcmp(next, "queue")) o.strategy = RVG_QUEUE;
-      else { fprintf(stderr, "rvg: unknown strategy '%s' (backtrack or queue)\n", next); return 2; }
-    }
-    else if (!strcmp(a, "--trace")) o.trace = 1;
-    else if (!strcmp(a, "--goals")) o.goals = 1;
-    else if (!strcmp(a, "--quiet")) o.quiet = 1;
-    else if (!strcmp(a, "--reset")) o.reset = 1;
-    else if (!strcmp(a, "--echo")) o.echo = 1;
-    else if (!strcmp(a, "--prolog")) o.prolog = 1;
-    else if (!strcmp(a, "--world")) { NEED(); o.world = next; }
-    else if (!strcmp(a, "--yes")) o.answer = 'y';
-    else if (!strcmp(a, "--no")) o.answer = 'n';
-    else if (!strcmp(a, "-c")) {
-      NEED();
-      char **nc = realloc(o.cmds, sizeof(char *) * (size_t)(o.ncmds + 1));
-      if (!nc) { fprintf(stderr, "rvg: out of memory\n"); return 2; }
-      o.cmds = nc;
-      o.cmds[o.ncmds++] = argv[i];
-    }
-    else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); return 0; }
-    else { fprintf(stderr, "rvg: unknown option '%s'\n", a); usage(stderr); return 2; }
+  /* `rvg edit`: the options after it, parsed as if it were argv[0] */
+  if (argc > 1 && strcmp(argv[1], "edit") == 0) { o.edit = 1; skip = 1; }
+  if ((rc = parse_options(argc - skip, argv + skip, &o)) >= 0) {
+    free(o.cmds);
+    return rc;
   }
-  int rc;
   if (o.syntax_only) rc = rvg_shell_syntax(&o);
   else if (o.edit) rc = rvg_shell_edit(&o);
   else rc = rvg_shell_run(&o);

@@ -1,0 +1,119 @@
+#!/bin/sh
+# rvg's command line: --help and --version on stdout, every option through
+# getopt_long (long names cut short, "=VALUE", -c's argument taken whole),
+# bad usage named on stderr with exit 2, and the exit status of each kind
+# of run.  usage: cli.sh RVG   (run from rvg-c/)
+RVG=${1:-./rvg}
+case "$RVG" in /*) ;; *) RVG="$(pwd)/$RVG" ;; esac
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+T=$(mktemp -d "${TMPDIR:-/tmp}/rvg-cli.XXXXXX") || exit 2
+trap 'rm -rf "$T"' EXIT INT TERM
+cd "$T" || exit 2   # a planner run may leave MOVES.MIC in the working directory
+pass=0; fail=0
+ok()  { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "rvg cli FAILED: $*"; }
+check() {   # check DESCRIPTION COMMAND...
+  d=$1; shift
+  if "$@"; then ok; else bad "$d"; fi
+}
+same() {    # same DESCRIPTION WANT GOT
+  if [ "$2" = "$3" ]; then ok; else bad "$1: want '$2', got '$3'"; fi
+}
+
+# --help and -h: the usage on stdout, nothing on stderr, exit 0
+for h in --help -h --he; do
+  "$RVG" $h >"$T/out" 2>"$T/err"
+  same "$h: exit status" 0 $?
+  same "$h: first line" "usage: rvg [options]                 interactive English shell" "$(head -1 "$T/out")"
+  check "$h: nothing on stderr" [ ! -s "$T/err" ]
+done
+# every option the parser takes is in the help, and nothing else
+same "--help names every long option" \
+  "--echo --goals --grammar --help --lexicon --no --planner --port --prolog --quiet --reset --strategy --syntax-only --trace --version --world --yes" \
+  "$(grep -o -- '--[a-z][a-z-]*' "$T/out" | sort -u | tr '\n' ' ' | sed 's/ $//')"
+check "--help names -c" grep -q '^  -c SENTENCE ' "$T/out"
+"$RVG" edit --help >"$T/out" 2>&1
+same "edit --help: exit status" 0 $?
+check "edit --help: the usage" grep -q '^usage: rvg ' "$T/out"
+
+# --version: "rvg (RVG System) VERSION", VERSION from the top-level Makefile
+release=$(sed -n 's/^VERSION *:= *//p' "$ROOT/Makefile")
+check "the top-level Makefile has a VERSION" [ -n "$release" ]
+"$RVG" --version >"$T/out" 2>"$T/err"
+same "--version: exit status" 0 $?
+same "--version" "rvg (RVG System) $release" "$(cat "$T/out")"
+check "--version: nothing on stderr" [ ! -s "$T/err" ]
+same "-V" "rvg (RVG System) $release" "$("$RVG" -V 2>&1)"
+
+# bad usage: exit 2, "rvg: " and the reason on stderr, a pointer to
+# --help, nothing on stdout, and nothing run
+usage_err() {   # usage_err WANT-FIRST-LINE ARGS...
+  want=$1; shift
+  "$RVG" "$@" >"$T/out" 2>"$T/err" </dev/null
+  rc=$?
+  same "rvg $*: exit status" 2 "$rc"
+  same "rvg $*: message" "$want" "$(head -1 "$T/err")"
+  check "rvg $*: points to --help" grep -qx "Try 'rvg --help' for more information." "$T/err"
+  check "rvg $*: nothing on stdout" [ ! -s "$T/out" ]
+}
+usage_err "rvg: unknown option '--bogus'" --bogus
+usage_err "rvg: unknown option '--bogus'" --bogus=1 -c "where is part1?"
+usage_err "rvg: unknown option '-x'" -x
+usage_err "rvg: unknown option '-x'" --quiet -xc "where is part1?"
+usage_err "rvg: option '--quiet' takes no argument" --quiet=yes -c "where is part1?"
+usage_err "rvg: option '--p' is ambiguous: --port --planner --prolog" --p x
+usage_err "rvg: option '-c' needs an argument" --quiet -c
+usage_err "rvg: option '--world' needs an argument" --quiet --world
+usage_err "rvg: option '--grammar' needs an argument" edit --grammar
+usage_err "rvg: unknown option '--bogus'" edit --bogus
+usage_err "rvg: unexpected argument 'where is part1?' (a sentence goes after -c)" --quiet "where is part1?"
+usage_err "rvg: unexpected argument 'edit' (a sentence goes after -c)" --quiet edit
+usage_err "rvg: unexpected argument '-c' (a sentence goes after -c)" -- -c "where is part1?"
+"$RVG" --strategy depth-first --syntax-only >"$T/out" 2>"$T/err" </dev/null
+same "--strategy depth-first: exit status" 2 $?
+same "--strategy depth-first: message" "rvg: unknown strategy 'depth-first' (backtrack or queue)" "$(cat "$T/err")"
+
+# options as getopt_long takes them: cut short, "=VALUE" or the next
+# argument, in any order around -c; -c's argument is a sentence even when
+# it starts with "-"
+out=$("$RVG" --qui --wor="$ROOT/tests/worlds/appendix_f.pl" -c "where is part1?" 2>&1); rc=$?
+same "--qui --wor=FILE -c: exit status" 0 $rc
+same "--qui --wor=FILE -c" "part1 is at [3,3,0], on the table." "$out"
+out=$("$RVG" -c "where is part2?" --world "$ROOT/tests/worlds/appendix_f.pl" --quiet 2>&1)
+same "options after -c" "part2 is at [3,3,2], on part3." "$out"
+out=$("$RVG" --quiet "-cwhere is part3?" 2>&1)
+same "-cSENTENCE in one argument" "part3 is at [8,0,0], on the table." "$out"
+out=$("$RVG" --quiet --goals -c "move the arm to 5 5 5" -c "where is the arm?" -c "move the arm to 6 0 1" 2>&1)
+same "-c sentences run in order" "goal: moveArm([5,5,5]) | answer: The arm is at [5,5,5]. | goal: moveArm([6,0,1])" \
+  "$(printf '%s\n' "$out" | tr '\n' '|' | sed 's/|$//; s/|/ | /g')"
+"$RVG" --quiet -c --goals >"$T/out" 2>&1; rc=$?
+same "-c --goals: '--goals' is the sentence, it fails" 1 $rc
+check "-c --goals: not taken as an option" sh -c "! grep -q '^goal:' '$T/out'"
+"$RVG" --quiet -c "-5" >"$T/out" 2>&1
+same "-c -5: a sentence not understood" 1 $?
+check "-c -5: said so" grep -q 'I don.t understand "-5"' "$T/out"
+out=$(printf '%s\n' 'the robot lifts the block .' | "$RVG" --syntax-only --strat=backtrack \
+  --grammar="$ROOT/lexicon/robot.syn" --lexicon "$ROOT/lexicon/robot.lex" 2>&1); rc=$?
+same "--syntax-only --strat=backtrack: exit status" 0 $rc
+check "--syntax-only --strat=backtrack: a result line" [ -n "$out" ]
+
+# exit status: 0 done, 1 a sentence failed, 2 the shell could not start
+"$RVG" --quiet -c "where is part1?" >"$T/out" 2>&1
+same "a sentence done: exit status" 0 $?
+"$RVG" --quiet -c "where is part1?" -c "fly to the moon" -c "where is part2?" >"$T/out" 2>&1
+same "one sentence of three not understood: exit status" 1 $?
+check "... the sentence after it still ran" grep -q '^part2 is at' "$T/out"
+"$RVG" --quiet -c "put part1 on part9" >"$T/out" 2>&1
+same "a task that cannot be done: exit status" 1 $?
+"$RVG" --quiet --world "$T/none.pl" -c "where is part1?" >"$T/out" 2>"$T/err"
+same "--world with no such file: exit status" 2 $?
+check "--world with no such file: said on stderr" grep -q "^rvg: cannot load world $T/none.pl" "$T/err"
+"$RVG" --quiet --planner "$T/none.pl" -c "where is part1?" >"$T/out" 2>"$T/err"
+same "--planner with no such file: exit status" 2 $?
+check "--planner with no such file: said on stderr" grep -q "^rvg: cannot start the planner" "$T/err"
+printf 'quit\n' | "$RVG" edit --gram "$ROOT/lexicon/robot.syn" --lex "$ROOT/lexicon/robot.lex" >"$T/out" 2>&1
+same "rvg edit --gram --lex, quit: exit status" 0 $?
+
+echo "rvg cli: $pass passed, $fail failed"
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
