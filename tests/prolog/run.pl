@@ -22,7 +22,7 @@ user:message_hook(plunit(S), silent, _) :-
    use_module(P).
 
 :- prolog_load_context(directory, D),
-   forall(member(T, [test_render, test_world, test_golden, test_planner, test_worldfile, test_miclog, test_boundaries, test_props, test_safety, test_pragma, test_worldfile_mutations]),
+   forall(member(T, [test_render, test_world, test_golden, test_planner, test_worldfile, test_miclog, test_boundaries, test_props, test_safety, test_pragma, test_worldfile_mutations, test_launcher]),
           ( atomic_list_concat([D, '/', T, '.pl'], F), consult(F) )).
 
 %   plunit (9.0) counts neither a failed setup nor a failed cleanup: the
