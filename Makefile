@@ -113,7 +113,7 @@ fuzz-long: deps-fuzz all
 # What `make install` puts where (config.mk has the directories).  The
 # thesis's CALC is installed as rvg-calc: Debian's own `calc` package owns
 # /usr/bin/calc.  The planner launcher is a two-line script that runs
-# prolog/rvg_planner.pl from DATADIR.  No headers and no static library:
+# prolog/rvg_planner.pl from DATADIR (its --version reads DATADIR/VERSION).  No headers and no static library:
 # `make install-dev` adds them.  `make uninstall` removes exactly these.
 BIN_FILES  := rvg micc tmsim rvg-calc rvg-planner
 PL_FILES   := $(notdir $(wildcard prolog/*.pl)) rvg.qlf
@@ -132,6 +132,7 @@ install: all
 	@# -p keeps the times: rvg starts from rvg.qlf only while it is newer
 	@# than every source beside it.
 	install -p -m 644 prolog/*.pl prolog/rvg.qlf $(DESTDIR)$(DATADIR)/prolog/
+	echo "$(VERSION)" > $(DESTDIR)$(DATADIR)/VERSION
 	install -m 644 $(addprefix lexicon/,$(LEX_FILES)) $(DESTDIR)$(DATADIR)/lexicon/
 	install -m 644 calc/calc.so $(DESTDIR)$(LIBDIR)/
 	$(if $(MAN1_FILES),install -m 644 $(addprefix docs/man/,$(MAN1_FILES)) $(DESTDIR)$(MANDIR)/man1/)
@@ -145,7 +146,7 @@ install-dev: all
 uninstall:
 	rm -f $(addprefix $(DESTDIR)$(BINDIR)/,$(BIN_FILES))
 	rm -f $(addprefix $(DESTDIR)$(DATADIR)/prolog/,$(PL_FILES))
-	rm -f $(addprefix $(DESTDIR)$(DATADIR)/lexicon/,$(LEX_FILES))
+	rm -f $(addprefix $(DESTDIR)$(DATADIR)/lexicon/,$(LEX_FILES)) $(DESTDIR)$(DATADIR)/VERSION
 	rm -f $(DESTDIR)$(LIBDIR)/calc.so $(DESTDIR)$(LIBDIR)/libtmkin.a $(DESTDIR)$(INCDIR)/tm_kin.h
 	rm -f $(addprefix $(DESTDIR)$(MANDIR)/man1/,$(MAN1_FILES)) $(addprefix $(DESTDIR)$(MANDIR)/man5/,$(MAN5_FILES))
 	-rmdir $(DESTDIR)$(DATADIR)/prolog $(DESTDIR)$(DATADIR)/lexicon $(DESTDIR)$(DATADIR) \

@@ -26,7 +26,7 @@
     as `swipl prolog/rvg_planner.pl -- OPTION...` (the installed
     rvg-planner does).  The release printed by --version is read from
     ../VERSION beside this directory (the installed layout), else from
-    VERSION := in ../Makefile (the source tree).
+    VERSION := in ../config.mk (the source tree).
 */
 
 :- module(rvg_planner, []).
@@ -257,27 +257,26 @@ print_version :-
     (   release(V)
     ->  format("~w (RVG System) ~w~n", [P, V])
     ;   launcher_dir(D),
-        format(user_error, "~w: the release is not known: neither ~w/../VERSION nor VERSION := in ~w/../Makefile~n",
+        format(user_error, "~w: the release is not known: neither ~w/../VERSION nor VERSION := in ~w/../config.mk~n",
                [P, D, D]),
         halt(1)
     ).
 
 %!  release(-Version) is semidet.  ../VERSION (installed), else the
-%   top-level Makefile's VERSION := (the source tree).
+%   VERSION := of config.mk, the build's settings (the source tree).
 release(V) :-
     launcher_dir(D),
     (   atom_concat(D, '/../VERSION', F), exists_file(F)
     ->  file_lines(F, [L|_]), split_string(L, "", " \t", [S]), S \== ""
-    ;   atom_concat(D, '/../Makefile', F), exists_file(F),
+    ;   atom_concat(D, '/../config.mk', F), exists_file(F),
         file_lines(F, Ls),
-        member(L, Ls), makefile_version(L, S)
+        member(L, Ls), config_version(L, S)
     ),
     !,
     atom_string(V, S).
 
-%   `VERSION := 1.0.0`, as the part Makefiles' sed 's/^VERSION *:= *//p'
-%   reads it.
-makefile_version(L, V) :-
+%   `VERSION := 1.0.0`, the line of config.mk that holds the release.
+config_version(L, V) :-
     string_concat("VERSION", R0, L),
     split_string(R0, "", " ", [R1]),
     string_concat(":=", R2, R1),

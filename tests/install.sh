@@ -31,6 +31,7 @@ usr/lib/rvg/calc.so
 usr/share/rvg/lexicon/robot.lex
 usr/share/rvg/lexicon/robot.syn
 usr/share/rvg/prolog/rvg.qlf
+usr/share/rvg/VERSION
 EOF
 for f in "$ROOT"/prolog/*.pl; do echo "usr/share/rvg/prolog/${f##*/}"; done >> "$TMP/want"
 for f in "$ROOT"/docs/man/*.[15]; do

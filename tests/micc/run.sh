@@ -102,13 +102,13 @@ check "pos/steps126: 126 lines" [ "$(wc -l < "$T/s.opc")" -eq 126 ]
 "$MICC" --version >/dev/null 2>&1;       check "usage: --version -> 0" [ $? -eq 0 ]
 "$MICC" -h 2>/dev/null | grep -q '^usage: micc' ; check "usage: -h text" [ $? -eq 0 ]
 # --help and --version on stdout, nothing on stderr; the release is the
-# top-level Makefile's VERSION
+# VERSION of config.mk
 "$MICC" --help >"$T/help.out" 2>"$T/help.err"
 check "usage: --help on stdout" grep -q '^usage: micc ' "$T/help.out"
 check "usage: --help writes nothing on stderr" [ ! -s "$T/help.err" ]
 check "usage: --help names every long option" \
   [ "$(grep -o -- '--[a-z][a-z-]*' "$T/help.out" | sort -u | tr '\n' ' ')" = "--download --help --listing --opcodes --verbose --version " ]
-release=$(sed -n 's/^VERSION *:= *//p' "$HERE/../../Makefile")
+release=$(sed -n 's/^VERSION *:= *//p' "$HERE/../../config.mk")
 "$MICC" --version >"$T/version.out" 2>"$T/version.err"
 check "usage: --version is 'micc (RVG System) $release'" \
   [ "$(cat "$T/version.out")" = "micc (RVG System) $release" ]

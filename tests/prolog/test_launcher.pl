@@ -36,7 +36,7 @@ lines(S, Ls) :- split_string(S, "\n", "", Ls0), exclude(==(""), Ls0, Ls).
 first_line(S, L) :- lines(S, [L|_]).
 
 release(V) :-
-    repo_path('Makefile', F),
+    repo_path('config.mk', F),
     read_file_to_string(F, S, []),
     split_string(S, "\n", "", Ls),
     member(L, Ls), string_concat("VERSION", R0, L),

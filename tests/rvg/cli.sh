@@ -36,9 +36,9 @@ check "--help names -c" grep -q '^  -c SENTENCE ' "$T/out"
 same "edit --help: exit status" 0 $?
 check "edit --help: the usage" grep -q '^usage: rvg ' "$T/out"
 
-# --version: "rvg (RVG System) VERSION", VERSION from the top-level Makefile
-release=$(sed -n 's/^VERSION *:= *//p' "$ROOT/Makefile")
-check "the top-level Makefile has a VERSION" [ -n "$release" ]
+# --version: "rvg (RVG System) VERSION", VERSION from config.mk
+release=$(sed -n 's/^VERSION *:= *//p' "$ROOT/config.mk")
+check "config.mk has a VERSION" [ -n "$release" ]
 "$RVG" --version >"$T/out" 2>"$T/err"
 same "--version: exit status" 0 $?
 same "--version" "rvg (RVG System) $release" "$(cat "$T/out")"
