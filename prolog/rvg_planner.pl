@@ -32,8 +32,7 @@
 :- module(rvg_planner, []).
 :- use_module(library(main), [argv_options/4]).
 :- use_module(library(readutil), [read_line_to_string/2]).
-:- use_module(library(lists), [append/3]).
-:- use_module(library(apply), [maplist/3, foldl/4]).
+:- use_module(library(lists), [list_to_set/2, member/2]).
 
 %   The planner announces itself when loaded, unless it is embedded (as
 %   in rvg): here the announcement waits until the options are read, so
