@@ -126,7 +126,7 @@ install: all
 	  $(DESTDIR)$(LIBDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
 	install -m 755 rvg-c/rvg micc/micc calc/tmsim $(DESTDIR)$(BINDIR)/
 	install -m 755 calc/calc $(DESTDIR)$(BINDIR)/rvg-calc
-	printf '#!/bin/sh\nexec swipl "%s/prolog/rvg_planner.pl" "$$@"\n' "$(DATADIR)" \
+	printf '#!/bin/sh\nexec swipl "%s/prolog/rvg_planner.pl" -- "$$@"\n' "$(DATADIR)" \
 	  > $(DESTDIR)$(BINDIR)/rvg-planner
 	chmod 755 $(DESTDIR)$(BINDIR)/rvg-planner
 	@# -p keeps the times: rvg starts from rvg.qlf only while it is newer
