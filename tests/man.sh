@@ -44,6 +44,7 @@ for tool in man groff; do
   fi
 done
 
+release=$(sed -n 's/^VERSION *:= *//p' "$ROOT/config.mk")
 # --- 1, 2. every page -------------------------------------------------
 pages=$(ls "$MAN"/*.[1-9] 2>"$T/ls.err")
 check "docs/man/ holds manual pages" [ -n "$pages" ]
@@ -60,6 +61,9 @@ for page in $pages; do
   if [ $rc -ne 0 ] || [ -s "$T/man.err" ]; then
     notok "$p: man -l renders it without a message (exit $rc)"; sed 's/^/#   /' "$T/man.err"
   else ok "$p: man -l renders it without a message"; fi
+  # the release in the page's header is the build's (config.mk)
+  th=$(sed -n 's/^\.TH [^ ]* [0-9] [^ ]* "RVG System \([^"]*\)".*/\1/p' "$page")
+  check "$p: its .TH names the release $release (found '$th')" [ "$th" = "$release" ]
   title=$(head -1 "$T/$p.txt" | awk '{ print $1 }')
   want=$(printf '%s(%s)' "$name" "$sec" | tr '[:lower:]' '[:upper:]')
   check "$p: the title is $want (not '$title')" [ "$title" = "$want" ]
