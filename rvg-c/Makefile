@@ -1,6 +1,7 @@
 # rvg-c: the Register Vector Grammar engine and the rvg English shell.
 #   make            build rvg
-#   make test       unit tests (ASan/UBSan), peer conformance, robot corpus
+#   make test       unit tests (ASan/UBSan), conformance, robot corpus
+#   make conformance  our conformance set, and the peer's when PEER has it
 #   make bench      words/s and ns/word, robot and peer grammars, vs a DCG
 #   make fuzz       libFuzzer on the grammar/lexicon loaders (FUZZ_TIME s)
 #
@@ -63,13 +64,25 @@ test_unit: test_unit.san.o $(CORE_SAN)
 test: test_unit rvg-asan rvg
 	@st=0; \
 	./test_unit 2>&1 || st=1; \
-	sh ../tests/rvg/conformance.sh ./rvg-asan $(PEER) || st=1; \
+	$(MAKE) -s --no-print-directory conformance || st=1; \
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/corpus.sh ./rvg-asan queue || st=1; \
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/corpus.sh ./rvg-asan backtrack || st=1; \
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/e2e.sh ./rvg-asan || st=1; \
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/requests.sh ./rvg-asan || st=1; \
 	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/cli.sh ./rvg-asan || st=1; \
 	if [ $$st = 0 ]; then echo "rvg-c: all tests passed"; else echo "rvg-c: TESTS FAILED"; fi; \
+	exit $$st
+
+# Conformance (tests/rvg/conformance.sh): our own grammar, sentences and
+# results (tests/rvg/conformance/) always, the peer's when $(PEER) has them.
+# With no peer data there (a fresh clone, or `make conformance
+# PEER=/nonexistent`) it also checks the skip: one SKIPPED line, counted.
+conformance: rvg-asan
+	@out=$$(sh ../tests/rvg/conformance.sh ./rvg-asan $(PEER)); st=$$?; echo "$$out"; \
+	if [ ! -f "$(PEER)/expected.tsv" ]; then \
+	  if [ "$$(echo "$$out" | grep -c SKIPPED)" != 1 ] || \
+	     ! echo "$$out" | tail -n 1 | grep -q ', 1 skipped$$'; then \
+	    echo "conformance: missing peer data not said once and counted"; st=1; fi; fi; \
 	exit $$st
 
 bench_rvg: bench.o $(CORE:.c=.o)
