@@ -485,7 +485,7 @@ START_TEST(t_status_strings)
 }
 END_TEST
 
-/* teachmover.md section 4's example and the words both ways. */
+/* docs/teachmover.md section 5's example and the words both ways. */
 START_TEST(t_words)
 {
   tm_steps s = { { 100, -200, 0, 0, 0, 0 } }, t;

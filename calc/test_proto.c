@@ -120,7 +120,7 @@ static void fault_names(void **state)
 
 static void pack_words(void **state)
 {
-  /* Appendix E step 1 and docs/teachmover.md §4's example. */
+  /* Appendix E step 1 and docs/teachmover.md §5's example. */
   int32_t s1[TM_NMOTORS] = { 0, -1095, -524, 0, 0, -524 }, ex[TM_NMOTORS] = { 100, -200, 0, 0, 0, 0 };
   int16_t w[TM_PROG_WORDS], e1[TM_PROG_WORDS] = { 8705, -18176, 244, -3072, -1280, 253, -768 };
   int32_t back[TM_NMOTORS];

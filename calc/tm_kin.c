@@ -5,7 +5,7 @@
 ** elevations, differential wrist with the base angle added into roll,
 ** gripper cable riding the elbow) with the constants and the mixed
 ** rounding rule that reproduce the 294 data words of the thesis's
-** Appendix E exactly (docs/kinematics.md, teachmover.md section 7).  It
+** Appendix E exactly (docs/kinematics.md, docs/teachmover.md section 8).  It
 ** is written as plain functions of their arguments so that the compiler,
 ** the simulator and the unit tests all see the same numbers; nothing
 ** here prints, allocates or keeps state.

@@ -3,7 +3,7 @@
 **
 ** A TeachMover is wired to a USB-serial adapter or a real UART; libserialport
 ** opens those portably and sets 9600 8N1 with no flow control (the arm has
-** no handshake lines, §2 of docs/teachmover.md).  Every libserialport call is
+** no handshake lines, §3 of docs/teachmover.md).  Every libserialport call is
 ** checked, and an SP_ERR_FAIL turns into the OS message; the unit test
 ** test_link_sp.c reaches each of those paths with -Wl,--wrap=sp_...
 */

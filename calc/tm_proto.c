@@ -9,7 +9,7 @@
 **
 ** Timing model (no source gives speed -> steps/s, docs/teachmover.md §9):
 ** at speed 240 a half-step takes 2 ms (about 500 half-steps/s, the no-load
-** joint speeds of §5.4), and every speed unit below 240 adds 0.125 ms, so
+** joint speeds of its §6.4), and every speed unit below 240 adds 0.125 ms, so
 ** speed 0 takes 32 ms per half-step.  All motors move together, so a move
 ** lasts as long as its longest joint.
 **

@@ -108,7 +108,7 @@ const char *tm_moved_name(tm_moved m);            /* "none", "part", "all", ... 
 ** value in *OUT, or -1 and *OUT untouched. */
 int tm_parse_double(const char *s, double lo, double hi, double *out);
 int tm_parse_long(const char *s, long lo, long hi, long *out);
-/* Program step <-> @QWRITE words (absolute counts, docs/teachmover.md §4). */
+/* Program step <-> @QWRITE words (absolute counts, docs/teachmover.md §5). */
 void tm_proto_pack(int speed, const int32_t pos[TM_NMOTORS], int16_t w[TM_PROG_WORDS]);
 /* Returns the function byte (1 = move); fills SPEED and POS. */
 int tm_proto_unpack(const int16_t w[TM_PROG_WORDS], int *speed, int32_t pos[TM_NMOTORS]);

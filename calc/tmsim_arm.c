@@ -3,7 +3,7 @@
 **
 ** This is the arm tmsim pretends to be, written as a state machine with no
 ** I/O so it can be tested without a pty or a clock.  Replies follow
-** docs/teachmover.md §3 where the sources agree; where they are silent the
+** docs/teachmover.md §4 where the sources agree; where they are silent the
 ** choice is made here and documented in docs/calc.md: every command answers
 ** a status line ("1" done, "0" refused, "2" stopped), @READ and @QDUMP add
 ** their data lines after it, and a malformed or unknown command gets "0".
