@@ -91,9 +91,13 @@ bench_rvg: bench.o $(CORE:.c=.o)
 # Both strategies on the robot corpus and the peer sentences, then the
 # same robot corpus (the same tokens) through an equivalent SWI-Prolog
 # DCG, and the ratio of their ns/word.
+# The second grammar is the peer's when its data is there, else our own
+# conformance grammar (a fresh clone has no peer data).
+BENCH_2ND := $(if $(wildcard $(PEER)/expected.tsv),$(PEER)/bregs.syn $(PEER)/bregs.lex $(PEER)/expected.tsv,\
+               ../tests/rvg/conformance/arm.syn ../tests/rvg/conformance/arm.lex ../tests/rvg/conformance/expected.tsv)
 bench: bench_rvg
 	@./bench_rvg ../lexicon/robot.syn ../lexicon/robot.lex ../tests/rvg/corpus.tsv \
-	  $(PEER)/bregs.syn $(PEER)/bregs.lex $(PEER)/expected.tsv -t bench-tokens.txt > bench.out
+	  $(BENCH_2ND) -t bench-tokens.txt > bench.out
 	@swipl -q -g main -t halt ../tests/rvg/dcg_bench.pl bench-tokens.txt >> bench.out
 	@cat bench.out
 	@awk '/^robot/ { ns[$$2] = $$(NF-6) } /^dcg/ { d = $$(NF) } \
