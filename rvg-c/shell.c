@@ -237,11 +237,14 @@ int rvg_shell_run(const rvg_options *o)
     close_session(&S);
     return 2;
   }
+  /* --port asks for the arm: without it nothing runs, since planning
+  ** offline would report "OK." for moves the arm never made. */
   if (o->port) {
     if (!rvg_plan_set("robotPort", o->port, why, sizeof why) ||
         !rvg_plan_set("connected", "yes", why, sizeof why)) {
-      printf("Cannot connect the robot on %s: %s\n", o->port, why);
-      failed = 1;
+      fprintf(stderr, "rvg: cannot connect the robot on %s: %s; nothing was run\n", o->port, why);
+      close_session(&S);
+      return 1;
     }
   }
   if (S.mode == IN_ARGS) {

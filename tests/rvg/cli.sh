@@ -111,6 +111,15 @@ check "--world with no such file: said on stderr" grep -q "^rvg: cannot load wor
 "$RVG" --quiet --planner "$T/none.pl" -c "where is part1?" >"$T/out" 2>"$T/err"
 same "--planner with no such file: exit status" 2 $?
 check "--planner with no such file: said on stderr" grep -q "^rvg: cannot start the planner" "$T/err"
+# --port asks for the arm: when it cannot be connected nothing runs (an
+# offline plan would say "OK." for moves the arm never made), exit 1
+"$RVG" --port "$T/no-such-tty" -c "put part1 on part3" >"$T/out" 2>"$T/err"
+same "--port that cannot connect: exit status" 1 $?
+check "--port that cannot connect: said on stderr" grep -q "^rvg: cannot connect the robot on $T/no-such-tty: .*; nothing was run\$" "$T/err"
+check "--port that cannot connect: the sentence did not run" sh -c "! grep -q 'Put part1 on part3\|OK\.' '$T/out'"
+printf 'put part1 on part3\n' | "$RVG" --port "$T/no-such-tty" >"$T/out" 2>"$T/err"
+same "--port that cannot connect, sentences on a pipe: exit status" 1 $?
+check "--port that cannot connect, on a pipe: nothing ran" sh -c "! grep -q 'OK\.' '$T/out'"
 printf 'quit\n' | "$RVG" edit --gram "$ROOT/lexicon/robot.syn" --lex "$ROOT/lexicon/robot.lex" >"$T/out" 2>&1
 same "rvg edit --gram --lex, quit: exit status" 0 $?
 
