@@ -23,8 +23,8 @@ LINK_SP_LIBS := $(shell pkg-config --libs libserialport 2>/dev/null || echo -lse
 LINK_CMOCKA := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 LINK_LIBS := $(LINK_SP_LIBS) -lutil -lm
 
-LINK_CORE_SRC := tm_link.c tm_link_tty.c tm_link_sp.c tm_link_fake.c tm_proto.c calc_core.c
-LINK_CORE_HDR := tm_link.h tm_link_fake.h tm_proto.h calc_core.h tm_kin.h
+LINK_CORE_SRC := tm_link.c tm_link_tty.c tm_link_sp.c tm_link_fake.c tm_proto.c calc_core.c rvg_cli.c
+LINK_CORE_HDR := tm_link.h tm_link_fake.h tm_proto.h calc_core.h tm_kin.h rvg_cli.h
 LINK_CORE_OBJ := $(LINK_CORE_SRC:.c=.o)
 LINK_SIM_SRC  := tmsim_arm.c
 LINK_PROGS    := calc tmsim calc.so

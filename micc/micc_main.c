@@ -23,6 +23,7 @@
 
 #include "download.h"
 #include "micc.h"
+#include "rvg_cli.h"
 #include "micc_out.h"
 
 #define MAX_SOURCE (64L * 1024 * 1024)   /* refuse larger inputs */
@@ -63,44 +64,6 @@ static void usage(FILE *f)
     progname, progname);
 }
 
-/* The message for what getopt_long refused (c is ':' or '?').  A long
-** option is named by argv[optind - 1]; a short one by optopt (it may sit
-** in a cluster, "-vx").  Long-only options have values above 255, so a
-** long option given an argument it does not take ("--verbose=x", optopt
-** its value) is told from an unknown short one.  Names may be cut short
-** ("--verb"), so a prefix of two names is called ambiguous. */
-static void bad_option(int c, char *const *argv, const struct option *longopts)
-{
-  const char *arg = argv[optind - 1];
-  size_t n = strcspn(arg, "=");
-  int i, matches = 0, noarg = 0;
-  for (i = 0; longopts[i].name; i++)
-    noarg |= longopts[i].has_arg == no_argument && longopts[i].val == optopt;
-  if (c == ':' && strncmp(arg, "--", 2) == 0)
-    fprintf(stderr, "%s: option '%s' needs an argument\n", progname, arg);
-  else if (c == ':')
-    fprintf(stderr, "%s: option '-%c' needs an argument\n", progname, optopt);
-  else if (optopt && noarg && strncmp(arg, "--", 2) == 0)
-    fprintf(stderr, "%s: option '%.*s' takes no argument\n", progname, (int)n, arg);
-  else if (optopt)
-    fprintf(stderr, "%s: unknown option '-%c'\n", progname, optopt);
-  else {
-    for (i = 0; longopts[i].name; i++)
-      matches += strncmp(longopts[i].name, arg + 2, n - 2) == 0;
-    if (matches > 1) {
-      fprintf(stderr, "%s: option '%.*s' is ambiguous:", progname, (int)n, arg);
-      for (i = 0; longopts[i].name; i++)
-        if (strncmp(longopts[i].name, arg + 2, n - 2) == 0)
-          fprintf(stderr, " --%s", longopts[i].name);
-      fputc('\n', stderr);
-    } else {
-      fprintf(stderr, "%s: unknown option '%.*s'\n", progname, (int)n, arg);
-    }
-  }
-  fprintf(stderr, "Try '%s --help' for more information.\n", progname);
-}
-
-/* Parse argv into *o; returns -1 to go on, else the exit status. */
 static int parse_options(int argc, char **argv, micc_opts *o)
 {
   static const struct option longopts[] = {
@@ -124,15 +87,11 @@ static int parse_options(int argc, char **argv, micc_opts *o)
     case 'h': usage(stdout); return MICC_EXIT_OK;
     case 'V': printf("%s (RVG System) %s\n", progname, RVG_VERSION); return MICC_EXIT_OK;
     default:
-      bad_option(c, argv, longopts);
-      return MICC_EXIT_USAGE;
+      return rvg_cli_bad_option(progname, c, argv, longopts);
     }
   }
-  if (optind != argc - 1) {
-    fprintf(stderr, "%s: %s\nTry '%s --help' for more information.\n", progname,
-            optind >= argc ? "no input file" : "more than one input file", progname);
-    return MICC_EXIT_USAGE;
-  }
+  if (optind != argc - 1)
+    return rvg_cli_usage_error(progname, "%s", optind >= argc ? "no input file" : "more than one input file");
   o->input = argv[optind];
   if (o->input[0] == '\0') {
     fprintf(stderr, "%s: empty file name\n", progname);

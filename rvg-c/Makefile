@@ -21,9 +21,11 @@ FUZZ_TIME ?= 60
 PEER    ?= ../../shared/peer-rvg
 
 CORE    := vec.c file.c scan.c syn.c lex.c parse.c
-APP     := $(CORE) plan.c shell.c edit.c main.c
+APP     := $(CORE) plan.c shell.c edit.c main.c rvg_cli.c
 HDRS    := $(wildcard *.h)
-RCFLAGS := $(CPPFLAGS) $(CFLAGS) $(WARN) $(CSTD) $(SWIPL_CFLAGS) $(DEPFLAGS)
+RCFLAGS := $(CPPFLAGS) $(CFLAGS) $(WARN) $(CSTD) -I../calc $(SWIPL_CFLAGS) $(DEPFLAGS)
+# rvg_cli.c, the command-line conventions all programs share, is calc's.
+vpath rvg_cli.c ../calc
 APP_OBJ := $(APP:.c=.o)
 APP_SAN := $(APP:.c=.san.o)
 CORE_SAN := $(CORE:.c=.san.o)

@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "parse.h"
+#include "rvg_cli.h"
 #include "shell.h"
 
 #ifndef RVG_VERSION
@@ -25,7 +26,8 @@
 
 static const char *const progname = "rvg";   /* in every message */
 
-/* Long-only options: values above every char (see bad_option). */
+/* Long-only options: values above every char (rvg_cli_bad_option tells
+** them from short ones). */
 enum {
   OPT_SYNTAX = 256, OPT_GRAMMAR, OPT_LEXICON, OPT_STRATEGY, OPT_TRACE,
   OPT_PORT, OPT_PLANNER, OPT_GOALS, OPT_QUIET, OPT_RESET, OPT_WORLD,
@@ -83,42 +85,6 @@ static void usage(FILE *f)
     "not start.  See rvg(1).\n");
 }
 
-/* The message for what getopt_long refused (c is ':' or '?').  A long
-** option is named by argv[optind - 1]; a short one by optopt (it may sit
-** in a cluster).  Long-only options have values above 255, so a long
-** option given an argument it does not take ("--quiet=x", optopt its
-** value) is told from an unknown short one.  A prefix of two names
-** ("--p") is ambiguous. */
-static void bad_option(int c, char *const *argv)
-{
-  const char *arg = argv[optind - 1];
-  size_t n = strcspn(arg, "=");
-  int i, matches = 0, noarg = 0;
-  for (i = 0; longopts[i].name; i++)
-    noarg |= longopts[i].has_arg == no_argument && longopts[i].val == optopt;
-  if (c == ':' && strncmp(arg, "--", 2) == 0)
-    fprintf(stderr, "%s: option '%s' needs an argument\n", progname, arg);
-  else if (c == ':')
-    fprintf(stderr, "%s: option '-%c' needs an argument\n", progname, optopt);
-  else if (optopt && noarg && strncmp(arg, "--", 2) == 0)
-    fprintf(stderr, "%s: option '%.*s' takes no argument\n", progname, (int)n, arg);
-  else if (optopt)
-    fprintf(stderr, "%s: unknown option '-%c'\n", progname, optopt);
-  else {
-    for (i = 0; longopts[i].name; i++)
-      matches += strncmp(longopts[i].name, arg + 2, n - 2) == 0;
-    if (matches > 1) {
-      fprintf(stderr, "%s: option '%.*s' is ambiguous:", progname, (int)n, arg);
-      for (i = 0; longopts[i].name; i++)
-        if (strncmp(longopts[i].name, arg + 2, n - 2) == 0)
-          fprintf(stderr, " --%s", longopts[i].name);
-      fputc('\n', stderr);
-    } else {
-      fprintf(stderr, "%s: unknown option '%.*s'\n", progname, (int)n, arg);
-    }
-  }
-  fprintf(stderr, "Try '%s --help' for more information.\n", progname);
-}
 
 /* Parse argv into *o (after "edit", if that came first); -1 to go on,
 ** else the exit status. */
@@ -159,14 +125,11 @@ static int parse_options(int argc, char **argv, rvg_options *o)
     case OPT_NO: o->answer = 'n'; break;
     case 'h': usage(stdout); return 0;
     case 'V': printf("%s (RVG System) %s\n", progname, RVG_VERSION); return 0;
-    default: bad_option(c, argv); return 2;
+    default: return rvg_cli_bad_option(progname, c, argv, longopts);
     }
   }
-  if (optind < argc) {
-    fprintf(stderr, "%s: unexpected argument '%s' (a sentence goes after -c)\n"
-            "Try '%s --help' for more information.\n", progname, argv[optind], progname);
-    return 2;
-  }
+  if (optind < argc)
+    return rvg_cli_usage_error(progname, "unexpected argument '%s' (a sentence goes after -c)", argv[optind]);
   return -1;
 }
 
