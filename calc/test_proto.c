@@ -25,6 +25,8 @@ static const int32_t MOVE[TM_NMOTORS] = { 0, -1095, -524, 0, 0, -524 };
 #define AT_TARGET "1\r10,-1075,-494,40,50,-464,0\r"
 /* Where the setup's arm is after about 320 half-steps of MOVE. */
 #define PART_WAY "1\r10,-300,-123,40,50,-93,1792\r"
+/* tmsim's line noise, however it reached the host after the move's reply. */
+#define NOISE_AFTER "line noise (3 stray bytes \"\\x15\\xfe\\x80\" after the reply to @STEP)"
 
 static int count(const char *hay, const char *needle)
 {
@@ -327,7 +329,8 @@ static void step_duplicated_reply(void **state)
   assert_int_equal(r.moved, TM_MOVED_ALL);
   assert_true(r.reg_known);
   assert_int_equal(r.reg[1], 20 - 1095);
-  assert_non_null(strstr(r.why, "duplicated reply (1 stray reply \"1\\x0d\" after the reply to @STEP)"));
+  /* worded as when the second reply comes late (step_late_duplicate) */
+  assert_string_equal(r.why, "duplicated reply (2 replies to one @STEP)");
   /* the next move starts from a quiet line and is answered on its own */
   tm_link_fake_reply(l, 4, "1\r");
   tm_link_fake_reply(l, 5, "1\r10,-2170,-1018,40,50,-988,0\r");
@@ -377,8 +380,126 @@ static void step_noise_after_reply(void **state)
   tm_link_fake_reply(l, 3, AT_TARGET);
   assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
   assert_int_equal(r.fault, TM_FAULT_NOISE);
-  assert_non_null(strstr(r.why, "line noise (3 stray bytes \"\\x15\\xfe\\x80\""));
+  assert_string_equal(r.why, NOISE_AFTER);
   assert_int_equal(r.reg[1], 20 - 1095);
+}
+
+/* The same noise, read late: after the @READ that checks the "done" went
+** out, glued in front of its status line.  The same fault, the same words,
+** the registers of that @READ, and no second @READ needed. */
+static void step_noise_in_front_of_read(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\r");
+  tm_link_fake_reply(l, 3, "\x15\xfe\x80" AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_string_equal(r.why, NOISE_AFTER);
+  assert_int_equal(r.moved, TM_MOVED_ALL);
+  assert_true(r.reg_known);
+  assert_int_equal(r.reg[1], 20 - 1095);
+  assert_int_equal(count(tm_link_fake_sent(l), "@READ"), 2);
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 1);
+}
+
+/* Split: one byte with the reply, two in front of the @READ's reply; or
+** in front of the register line.  Counted together, worded the same. */
+static void step_noise_split(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\r\x15");
+  tm_link_fake_reply(l, 3, "\xfe\x80" AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_string_equal(r.why, NOISE_AFTER);
+  tm_link_fake_reply(l, 4, "1\r");
+  tm_link_fake_reply(l, 5, "1\r\n\x15\xfe\x80" "10,-2170,-1018,40,50,-988,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_string_equal(r.why, NOISE_AFTER);
+  assert_int_equal(r.reg[1], 20 - 2 * 1095);
+}
+
+/* Noise in front of the move's own reply: named, worded "before". */
+static void step_noise_before_reply(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "\x15\xfe\x80" "1\r");
+  tm_link_fake_reply(l, 3, AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_string_equal(r.why,
+      "line noise (3 stray bytes \"\\x15\\xfe\\x80\" before the reply to @STEP)");
+  assert_int_equal(r.moved, TM_MOVED_ALL);
+  /* on both sides of it */
+  tm_link_fake_reply(l, 4, "\xff" "1\r");
+  tm_link_fake_reply(l, 5, "\x01" "1\r10,-2170,-1018,40,50,-988,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_string_equal(r.why,
+      "line noise (2 stray bytes \"\\xff\\x01\" around the reply to @STEP)");
+}
+
+/* Noise inside a line, or a line of nothing the arm would say, is not
+** dropped: the reply is garbled (what was lost cannot be told). */
+static void step_noise_inside_a_line_is_garbage(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  tm_link_fake_reply(l, 2, "1\r");
+  tm_link_fake_reply(l, 3, "1\r10,-10\x15" "75,-494,40,50,-464,0\r");
+  tm_link_fake_reply(l, 4, AT_TARGET);
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_GARBLED);
+  assert_string_equal(r.why,
+      "garbled reply (\"10,-10\\x1575,-494,40,50,-464,0\" in reply to @READ)");
+  assert_int_equal(r.reg[1], -1075);            /* from the second, lenient, @READ */
+  /* printable junk in front of a reply is no reply either */
+  tm_link_fake_reply(l, 5, "xyz1\r");
+  tm_link_fake_reply(l, 6, "1\r10,-2170,-1018,40,50,-988,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_GARBLED);
+  assert_string_equal(r.why, "garbled reply (\"xyz1\" in reply to @STEP)");
+}
+
+/* Commands without motion: noise in front of the reply fails them too;
+** the lenient @READ drops it. */
+static void noise_in_front_of_other_replies(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  int32_t reg[TM_NMOTORS];
+  int16_t w[TM_PROG_WORDS] = { 0 };
+  static int16_t prog[TM_PROG_STEPS][TM_PROG_WORDS];
+  tm_link_fake_reply(l, 2, "\x15" "1\r");
+  assert_int_equal(tm_proto_reset(p), -1);
+  assert_int_equal(tm_proto_fault(p), TM_FAULT_NOISE);
+  assert_string_equal(tm_proto_error(p),
+                      "line noise (1 stray byte \"\\x15\" before the reply to @RESET)");
+  assert_false(tm_proto_registers(p, reg));
+  tm_link_fake_reply(l, 3, "1\r\x80\x80");
+  assert_int_equal(tm_proto_qwrite(p, 0, w), 1);  /* its reply is clean... */
+  assert_int_equal(tm_proto_qwrite(p, 1, w), -1); /* ...the next is not sent over the noise */
+  assert_int_equal(tm_proto_fault(p), TM_FAULT_NOISE);
+  tm_link_fake_reply(l, 4, "\x15\xfe" "1\r1,2,3,4,5,6,0\r");
+  assert_int_equal(tm_proto_read(p, reg, NULL), 0);
+  assert_int_equal(reg[5], 6);
+  char dump[8192], *d = dump;
+  d += sprintf(d, "1\r");
+  for (int s = 0; s < TM_PROG_STEPS; s++)
+    d += sprintf(d, s == 7 ? "\xfe%d,0,0,0,0,0,0,0\r" : "%d,0,0,0,0,0,0,0\r", s);
+  tm_link_fake_reply(l, 5, dump);
+  assert_int_equal(tm_proto_qdump(p, prog), -1);
+  assert_int_equal(tm_proto_fault(p), TM_FAULT_NOISE);
+  assert_string_equal(tm_proto_error(p),
+                      "line noise (1 stray byte \"\\xfe\" in the reply to @QDUMP)");
 }
 
 /* Bytes waiting while no command is outstanding: the move is not sent. */
@@ -650,6 +771,11 @@ int main(void)
     cmocka_unit_test_setup_teardown(step_late_duplicate, setup, teardown),
     cmocka_unit_test_setup_teardown(step_early_done, setup, teardown),
     cmocka_unit_test_setup_teardown(step_noise_after_reply, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_noise_in_front_of_read, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_noise_split, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_noise_before_reply, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_noise_inside_a_line_is_garbage, setup, teardown),
+    cmocka_unit_test_setup_teardown(noise_in_front_of_other_replies, setup, teardown),
     cmocka_unit_test_setup_teardown(step_not_sent_over_noise, setup, teardown),
     cmocka_unit_test_setup_teardown(step_controller_restart, setup, teardown),
     cmocka_unit_test(short_reply_timeout),

@@ -210,6 +210,10 @@ struct tm_proto {
   double move_deadline;        /* when the motion command in hand must be answered */
   tm_fault stray;              /* what take_stray found before the last command */
   char stray_why[96];          /* its description */
+  char noise[16];              /* line noise in the exchange in hand: its first bytes */
+  size_t nnoise;               /* how many noise bytes the exchange has seen */
+  size_t noise_before;         /* of them, read before the reply's status line */
+  int replies;                 /* stray status lines (second replies) it has seen */
   tm_fault fault;              /* kind of the last failure */
   char err[TM_LINK_ERRLEN];    /* message of the last failure */
 };
@@ -262,6 +266,42 @@ static void escape(char *out, size_t n, const char *s, size_t len)
   }
   if (i < len) k += (size_t)snprintf(out + k, n - k, "...");
   out[k] = '\0';
+}
+
+/* Line noise: a byte no TeachMover reply holds (replies are digits, signs,
+** commas, blanks and CR/LF): a control byte other than tab, CR and LF, or
+** a byte above 0x7E. */
+static int is_noise(unsigned char c)
+{
+  return (c < 0x20 && c != '\t' && c != '\r' && c != '\n') || c >= 0x7f;
+}
+
+/* A new exchange: no noise, no second reply seen yet. */
+static void exchange_begin(tm_proto *p)
+{
+  p->nnoise = p->noise_before = 0;
+  p->replies = 0;
+}
+
+static void noise_add(tm_proto *p, const char *s, size_t n)
+{
+  for (size_t i = 0; i < n && p->nnoise + i < sizeof p->noise; i++)
+    p->noise[p->nnoise + i] = s[i];
+  p->nnoise += n;
+}
+
+/* The exchange saw line noise: "N stray bytes "..." WHERE the reply to
+** WHAT", WHERE from when it came (NULL: before and after the status line
+** are told apart).  -1. */
+static int noise_fail(tm_proto *p, const char *where, const char *what)
+{
+  char esc[80];
+  size_t kept = p->nnoise < sizeof p->noise ? p->nnoise : sizeof p->noise;
+  if (where == NULL)
+    where = p->noise_before == 0 ? "after" : p->noise_before == p->nnoise ? "before" : "around";
+  escape(esc, sizeof esc, p->noise, kept);
+  return fail(p, TM_FAULT_NOISE, "%zu stray byte%s \"%s%s\" %s the reply to %s", p->nnoise,
+              p->nnoise == 1 ? "" : "s", esc, kept < p->nnoise ? "..." : "", where, what);
 }
 
 tm_proto *tm_proto_wrap(tm_link *link)
@@ -321,24 +361,39 @@ static double now_ms(void)
 /* Next non-empty CR-terminated line before DEADLINE (ms, monotonic), in
 ** reply to WHAT, which was given MS to answer.  1 = a line; -1 = the
 ** fault in p->err: a timeout, a partial line (bytes but no CR), a line
-** with control bytes or over TM_LINE_MAX bytes (garbled), a link error. */
+** with control bytes or over TM_LINE_MAX bytes (garbled), a link error.
+** Line noise in front of a line (is_noise bytes, whenever they came: with
+** the last reply, or just now) is not part of it when the rest is a reply
+** (numbers): it is taken off and counted in the exchange (p->nnoise), for
+** the caller to name.  A line of nothing but noise is noise.  Noise inside
+** a line, or in front of something that is no reply, garbles it: what it
+** stands for cannot be told. */
 static int get_line(tm_proto *p, char *line, size_t size, double deadline,
                     const char *what, int ms)
 {
   char esc[64];
+  long v[TM_LINE_MAX / 2 + 1];
   for (;;) {
     char *cr = memchr(p->in, '\r', p->nin);
     if (cr) {
-      size_t len = (size_t)(cr - p->in), k = 0;
+      size_t len = (size_t)(cr - p->in), k = 0, lead = 0;
       int bad = len >= TM_LINE_MAX;
-      for (size_t i = 0; i < len; i++) {
+      while (lead < len && (p->in[lead] == '\n' || is_noise((unsigned char)p->in[lead])))
+        lead++;
+      for (size_t i = lead; i < len; i++) {
         unsigned char c = (unsigned char)p->in[i];
         if (c == '\n') continue;
         if ((c < 0x20 && c != '\t') || c >= 0x7f) bad = 1;
         if (k + 1 < size) line[k++] = (char)c;
       }
       line[k] = '\0';
+      if (lead > 0 && k > 0 && !bad && tm_proto_parse_ints(line, v, TM_LINE_MAX / 2 + 1) < 1)
+        for (size_t i = 0; i < lead; i++)   /* noise in front of no reply: garbled */
+          if (p->in[i] != '\n') bad = 1;
       if (bad) escape(esc, sizeof esc, p->in, len);
+      else
+        for (size_t i = 0; i < lead; i++)
+          if (p->in[i] != '\n') noise_add(p, p->in + i, 1);
       memmove(p->in, cr + 1, p->nin - len - 1);
       p->nin -= len + 1;
       if (bad && len >= TM_LINE_MAX)
@@ -358,9 +413,11 @@ static int get_line(tm_proto *p, char *line, size_t size, double deadline,
     if (r < 0) return link_fail(p);
     if (r == 0) {                            /* the link waited LEFT ms */
       size_t k = 0;
-      while (k < p->nin && p->in[k] == '\n') k++;
-      if (k == p->nin)
+      while (k < p->nin && (p->in[k] == '\n' || is_noise((unsigned char)p->in[k]))) k++;
+      if (k == p->nin) {                     /* nothing, or only noise: no reply */
+        p->nin = 0;
         return fail(p, TM_FAULT_TIMEOUT, "no reply to %s within %d ms", what, ms);
+      }
       escape(esc, sizeof esc, p->in, p->nin);
       p->nin = 0;
       return fail(p, TM_FAULT_GARBLED, "partial reply \"%s\" to %s, no CR within %d ms",
@@ -374,22 +431,28 @@ static int get_line(tm_proto *p, char *line, size_t size, double deadline,
 ** last reply, and whatever the line holds now.  All of it is dropped; what
 ** it was goes to p->stray: TM_FAULT_NONE (nothing, or only CR/LF),
 ** TM_FAULT_DUPLICATE (status lines: a second reply) or TM_FAULT_NOISE,
-** described in p->stray_why.  -1 only on a link error. */
+** described in p->stray_why; and it counts in the exchange, status lines
+** in p->replies, the rest in p->nnoise.  The line is read until it is
+** empty, not flushed: a byte that arrived between the last read and a
+** flush would be lost uncounted (a flood of more than 64 reads is flushed).
+** -1 only on a link error. */
 static int take_stray(tm_proto *p)
 {
-  char buf[TM_LINE_MAX], esc[48];
-  size_t k = p->nin < sizeof buf ? p->nin : sizeof buf, lines = 0;
-  int status_only = 1;
+  char buf[TM_LINE_MAX], esc[48], more[TM_LINE_MAX];
+  size_t k = p->nin < sizeof buf ? p->nin : sizeof buf, lines = 0, extra = p->nin - k;
+  int status_only = 1, drained = 0;
   memcpy(buf, p->in, k);
   p->nin = 0;
   p->stray = TM_FAULT_NONE;
-  for (int i = 0; i < 8 && k < sizeof buf; i++) {
-    int r = tm_link_read(p->link, buf + k, sizeof buf - k, 0);
+  for (int i = 0; i < 64 && !drained; i++) {
+    int full = k == sizeof buf;
+    int r = tm_link_read(p->link, full ? more : buf + k, full ? sizeof more : sizeof buf - k, 0);
     if (r < 0) return link_fail(p);
-    if (r == 0) break;
-    k += (size_t)r;
+    if (r == 0) drained = 1;
+    else if (full) extra += (size_t)r;
+    else k += (size_t)r;
   }
-  if (tm_link_flush_input(p->link) < 0) return link_fail(p);
+  if (!drained && tm_link_flush_input(p->link) < 0) return link_fail(p);
   for (size_t a = 0; a < k;) {               /* CR/LF-separated pieces */
     size_t b = a;
     char piece[TM_LINE_MAX];
@@ -398,12 +461,22 @@ static int take_stray(tm_proto *p)
       memcpy(piece, buf + a, b - a);
       piece[b - a] = '\0';
       lines++;
-      if (memchr(piece, '\0', b - a) || tm_proto_parse_status(piece) < 0) status_only = 0;
+      if (memchr(piece, '\0', b - a) || tm_proto_parse_status(piece) < 0) {
+        status_only = 0;
+        noise_add(p, buf + a, b - a);
+      } else {
+        p->replies++;
+      }
     }
     a = b + 1;
   }
-  if (lines == 0) return 0;
-  escape(esc, sizeof esc, buf, k);
+  if (extra) {
+    status_only = 0;
+    p->nnoise += extra;
+  }
+  if (lines == 0 && extra == 0) return 0;
+  k += extra;
+  escape(esc, sizeof esc, buf, k - extra);
   p->stray = status_only ? TM_FAULT_DUPLICATE : TM_FAULT_NOISE;
   if (status_only)
     snprintf(p->stray_why, sizeof p->stray_why, "%zu stray repl%s \"%s\"", lines,
@@ -456,13 +529,16 @@ static int get_status(tm_proto *p, const char *what, int timeout_ms)
 }
 
 /* @READ: a status line, then K1..K6,IN.  Lenient (AFTER NULL): stray input
-** is dropped and up to three status lines before the register line are
-** skipped (late replies to a failed move).  Strict, as the check of a
-** "done" from AFTER: stray input, or a second status line, is a fault
-** (noise, or a duplicated reply); the registers are still read and
-** p->reg_known says so.  An arm that said "done" too early answers only
-** once the move is over, so the check may wait as long as the move's own
-** deadline.  0, or -1 with the fault. */
+** and line noise are dropped and up to three status lines before the
+** register line are skipped (late replies to a failed move).  Strict, as
+** the check of a "done" from AFTER, in the exchange AFTER began: line
+** noise anywhere in it (before or with the move's reply, waiting before
+** this @READ, or in front of its lines) is a fault, and so is a second
+** status line (waiting, or in front of this @READ's own: a duplicated
+** reply), worded the same whenever the bytes arrived; the registers are
+** still read and p->reg_known says so.  An arm that said "done" too early
+** answers only once the move is over, so the check may wait as long as the
+** move's own deadline.  0, or -1 with the fault. */
 static int read_regs(tm_proto *p, const char *after, int *in)
 {
   char line[TM_LINE_MAX], esc[64];
@@ -477,25 +553,8 @@ static int read_regs(tm_proto *p, const char *after, int *in)
 
   p->reg_known = 0;
   if (send_cmd(p, 0, "READ") < 0) return -1;
-  tm_fault stray = after ? p->stray : TM_FAULT_NONE;
   for (;;) {
     if (get_line(p, line, sizeof line, deadline, "@READ", window) < 0) return -1;
-    /* Strict: noise that reached the line after the move's reply but
-    ** before this @READ's (a busy host reads late) stands in front of a
-    ** good line.  It is line noise, not a garbled @READ. */
-    if (after && tm_proto_parse_status(line) < 0 && tm_proto_parse_ints(line, v, TM_NMOTORS + 1) < TM_NMOTORS) {
-      size_t len = strlen(line);
-      for (size_t t = 1; t < len; t++)
-        if (tm_proto_parse_status(line + t) >= 0 || tm_proto_parse_ints(line + t, v, TM_NMOTORS + 1) >= TM_NMOTORS) {
-          if (stray == TM_FAULT_NONE) {
-            escape(esc, sizeof esc, line, t);
-            snprintf(p->stray_why, sizeof p->stray_why, "%zu stray byte%s \"%s\"", t, t == 1 ? "" : "s", esc);
-            stray = TM_FAULT_NOISE;
-          }
-          memmove(line, line + t, len - t + 1);
-          break;
-        }
-    }
     if (tm_proto_parse_status(line) >= 0 && status_seen < 4) { status_seen++; continue; }
     n = tm_proto_parse_ints(line, v, TM_NMOTORS + 1);
     if (n < TM_NMOTORS || !status_seen) {
@@ -511,10 +570,10 @@ static int read_regs(tm_proto *p, const char *after, int *in)
   for (int i = 0; i < TM_NMOTORS; i++) p->reg[i] = (int32_t)v[i];
   p->reg_known = 1;
   if (in) *in = n > TM_NMOTORS ? (int)v[TM_NMOTORS] : 0;
-  if (stray != TM_FAULT_NONE)
-    return fail(p, stray, "%s after the reply to %s", p->stray_why, after);
-  if (after && status_seen > 1)
-    return fail(p, TM_FAULT_DUPLICATE, "%d replies to one %s", status_seen, after);
+  if (after && p->nnoise > 0) return noise_fail(p, NULL, after);
+  if (after && p->replies + status_seen > 1)  /* the move's own reply is one */
+    return fail(p, TM_FAULT_DUPLICATE, "%d replies to one %s", 1 + p->replies + status_seen - 1,
+                after);
   return 0;
 }
 
@@ -656,9 +715,12 @@ static int motion_cmd(tm_proto *p, const char *what, int timeout_ms, const char 
   vsnprintf(buf, sizeof buf, fmt, ap);
   va_end(ap);
   p->move_deadline = 0;
+  exchange_begin(p);
   if (send_cmd(p, 1, "%s", buf) < 0) return -1;
   p->move_deadline = now_ms() + timeout_ms;
-  return get_status(p, what, timeout_ms);
+  int code = get_status(p, what, timeout_ms);
+  p->noise_before = p->nnoise;                 /* in front of the reply, or with it */
+  return code;
 }
 
 tm_proto_status tm_proto_step(tm_proto *p, int speed, const int32_t j[TM_NMOTORS],
@@ -704,8 +766,11 @@ static int simple_cmd(tm_proto *p, const char *what, const char *fmt, ...)
   va_start(ap, fmt);
   vsnprintf(buf, sizeof buf, fmt, ap);
   va_end(ap);
+  exchange_begin(p);
   if (send_cmd(p, 1, "%s", buf) < 0) return -1;
-  return get_status(p, what, p->reply_ms);
+  int code = get_status(p, what, p->reply_ms);
+  if (code >= 0 && p->nnoise > 0) return noise_fail(p, "before", what);
+  return code;
 }
 
 int tm_proto_reset(tm_proto *p)
@@ -767,5 +832,6 @@ int tm_proto_qdump(tm_proto *p, int16_t prog[TM_PROG_STEPS][TM_PROG_WORDS])
     }
     n++;
   }
+  if (p->nnoise > 0) return noise_fail(p, "in", "@QDUMP");
   return n;
 }

@@ -29,10 +29,9 @@ row('lost reply',         'mute',      failed, "but the move was not confirmed: 
 row('garbage',            'garbage',   failed, "but the move was not confirmed: garbled reply (\"\\x7f?E\" in reply to @STEP)").
 row('partial reply',      'partial',   failed, "garbled reply (partial reply \"1\" to @STEP, no CR within").
 row('split bytes',        'split 15',  done,   "").
-%   A stray reply that reaches a busy host after its @READ went out is
-%   counted as a second reply to the move (the early-done wording): the
-%   fault named is the same, the count in the wording is not.
-row('duplicated reply',   'duplicate', failed, "but the move was not confirmed: duplicated reply (").
+%   A second reply is worded the same whether it was waiting before the
+%   check's @READ or reached a busy host in front of that @READ's reply.
+row('duplicated reply',   'duplicate', failed, "but the move was not confirmed: duplicated reply (2 replies to one @STEP)").
 row('early done',         'early',     failed, "but the move was not confirmed: duplicated reply (2 replies to one @STEP)").
 row('line noise',         'noise',     failed, "line noise (3 stray bytes").
 row('STOP key',           'stop',      failed, "] before reaching [6,0,3]: STOP key (the move was aborted on the pendant)").
