@@ -110,6 +110,31 @@ static void injected_cut(void **state)
   assert_int_equal(arm.reg[0], 100);
 }
 
+/* A mark pauses the move once at an exact half-step, still moving; the
+** next advance runs it to its end as if nothing happened. */
+static void injected_mark(void **state)
+{
+  (void)state;
+  tmsim_arm_command(&arm, "@STEP 240,400,0,0,0,0,0", reply, sizeof reply, &m);
+  tmsim_arm_mark(&m, 150);
+  assert_int_equal(tmsim_arm_advance(&arm, &m, 1e9), 1);
+  assert_true(m.at_mark);
+  assert_int_equal(arm.reg[0], 150);
+  m.at_mark = 0;
+  while (tmsim_arm_advance(&arm, &m, 1e9)) assert_false(m.at_mark);
+  assert_int_equal(m.result, 1);
+  assert_int_equal(arm.reg[0], 400);
+  /* past the end: at the end, before the reply */
+  tmsim_arm_command(&arm, "@STEP 240,-10,0,0,0,0,0", reply, sizeof reply, &m);
+  tmsim_arm_mark(&m, 99);
+  assert_int_equal(tmsim_arm_advance(&arm, &m, 1e9), 1);
+  assert_true(m.at_mark);
+  assert_int_equal(arm.reg[0], 390);
+  m.at_mark = 0;
+  assert_int_equal(tmsim_arm_advance(&arm, &m, 1e9), 0);
+  assert_int_equal(m.result, 1);
+}
+
 static void close_meets_object(void **state)
 {
   long open3 = (long)(3.0 * tm_default_consts()->c[5]);
@@ -193,6 +218,7 @@ int main(void)
     cmocka_unit_test_setup(stop_key_keeps_partial, setup),
     cmocka_unit_test_setup(limit_stops_at_the_limit, setup),
     cmocka_unit_test_setup(injected_cut, setup),
+    cmocka_unit_test_setup(injected_mark, setup),
     cmocka_unit_test_setup(close_meets_object, setup),
     cmocka_unit_test_setup(program_memory, setup),
     cmocka_unit_test_setup(run_can_be_stopped, setup),

@@ -97,6 +97,11 @@ int tmsim_arm_advance(tmsim_arm *a, tmsim_motion *m, double dt_ms)
   char why[96];
   m->t_ms += dt_ms;
   while (m->active) {
+    if (m->mark && m->k >= m->mark_k) {          /* injected: pause here, once */
+      m->mark = 0;
+      m->at_mark = 1;
+      break;
+    }
     if (m->cut && m->k >= m->cut_k) {            /* injected: a STOP or a limit */
       if (m->cut_result == 2) a->last_key = 7;
       else snprintf(m->why, sizeof m->why, "injected limit after %ld half-steps", m->k);
@@ -141,6 +146,13 @@ void tmsim_arm_cut(tmsim_motion *m, long k, int result)
   m->cut = 1;
   m->cut_k = k < 0 ? m->n / 2 : k > m->n ? m->n : k;
   m->cut_result = result;
+}
+
+void tmsim_arm_mark(tmsim_motion *m, long k)
+{
+  m->mark = 1;
+  m->mark_k = k < 0 ? m->n / 2 : k > m->n ? m->n : k;
+  m->at_mark = 0;
 }
 
 int tmsim_arm_motion_reply(const tmsim_motion *m, char *reply, size_t n)

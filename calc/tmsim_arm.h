@@ -49,6 +49,9 @@ typedef struct tmsim_motion {
   int cut;                      /* fault injection: end the segment early */
   long cut_k;                   /* after this many half-steps of it */
   int cut_result;               /* with this reply (2 STOP key, 0 joint limit) */
+  int mark;                     /* fault injection: pause at a half-step */
+  long mark_k;                  /* after this many half-steps of the segment */
+  int at_mark;                  /* 1 once advance paused there (the caller clears it) */
 } tmsim_motion;
 
 typedef struct tmsim_arm {
@@ -89,6 +92,13 @@ void tmsim_arm_stop(tmsim_arm *a, tmsim_motion *m);
 ** it; more than it has: at its end) with reply RESULT, 2 as the STOP key
 ** does, 0 as a joint limit does. */
 void tmsim_arm_cut(tmsim_motion *m, long k, int result);
+
+/* Fault injection: let tmsim_arm_advance pause M once, after K half-steps
+** of its segment (K < 0: half of it; more than it has: at its end, before
+** the reply), with M still active and M->at_mark set, so that the caller
+** can act at that exact point (tmsim closes the line there); the next
+** advance goes on. */
+void tmsim_arm_mark(tmsim_motion *m, long k);
 
 /* The reply line of a finished motion. */
 int tmsim_arm_motion_reply(const tmsim_motion *m, char *reply, size_t n);
