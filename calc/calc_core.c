@@ -120,41 +120,11 @@ static calc_outcome still_lost(calc *c, calc_result *r)
   return r->outcome;
 }
 
-/* The environment's timeouts: 0, or -1 with a message naming the variable. */
-static int env_timeouts(tm_proto *p, char *err, size_t errlen)
-{
-  const char *scale = getenv("TEACHMOVER_TIMEOUT_SCALE");
-  const char *reply = getenv("TEACHMOVER_REPLY_MS");
-  double k;
-  long ms;
-  if (scale && *scale) {
-    if (tm_parse_double(scale, 0.001, 1000, &k) < 0) {
-      snprintf(err, errlen, "TEACHMOVER_TIMEOUT_SCALE=\"%.40s\" is not a number in 0.001..1000",
-               scale);
-      return -1;
-    }
-    tm_proto_set_timeout_scale(p, k);
-  }
-  if (reply && *reply) {
-    if (tm_parse_long(reply, 1, 60000, &ms) < 0) {
-      snprintf(err, errlen, "TEACHMOVER_REPLY_MS=\"%.40s\" is not an integer in 1..60000",
-               reply);
-      return -1;
-    }
-    tm_proto_set_reply_ms(p, (int)ms);
-  }
-  return 0;
-}
-
 calc *calc_connect(const char *port, char *err, size_t errlen)
 {
   calc *c;
   tm_proto *p = tm_proto_open(port, err, errlen);
   if (p == NULL) return NULL;
-  if (env_timeouts(p, err, errlen) < 0) {
-    tm_proto_close(p);
-    return NULL;
-  }
   if (tm_proto_read(p, NULL, NULL) < 0) {
     snprintf(err, errlen, "%s: no TeachMover answers: %s", port, tm_proto_error(p));
     tm_proto_close(p);

@@ -60,10 +60,8 @@ int calc_ik(const tm_pose *p, int32_t counts[TM_NMOTORS], const char **why);
 void calc_fk(const int32_t counts[TM_NMOTORS], tm_pose *p);
 
 /* Open PORT and synchronise: @READ the registers.  NULL and ERR on failure.
-** $TEACHMOVER_TIMEOUT_SCALE (0.001..1000, multiplies motion timeouts) and
-** $TEACHMOVER_REPLY_MS (1..60000, the wait for a reply without motion,
-** default 2000) are read here; a value that is not a number in range is
-** refused with a message naming the variable. */
+** tm_proto_open reads $TEACHMOVER_TIMEOUT_SCALE and $TEACHMOVER_REPLY_MS
+** (and refuses a value that is not a number in range, naming the variable). */
 calc *calc_connect(const char *port, char *err, size_t errlen);
 void calc_disconnect(calc *c);
 int calc_is_lost(const calc *c);

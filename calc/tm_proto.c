@@ -315,6 +315,32 @@ tm_proto *tm_proto_wrap(tm_link *link)
   return p;
 }
 
+/* The environment's timeouts: 0, or -1 with a message naming the variable. */
+static int env_timeouts(tm_proto *p, char *err, size_t errlen)
+{
+  const char *scale = getenv("TEACHMOVER_TIMEOUT_SCALE");
+  const char *reply = getenv("TEACHMOVER_REPLY_MS");
+  double k;
+  long ms;
+  if (scale && *scale) {
+    if (tm_parse_double(scale, 0.001, 1000, &k) < 0) {
+      snprintf(err, errlen, "TEACHMOVER_TIMEOUT_SCALE=\"%.40s\" is not a number in 0.001..1000",
+               scale);
+      return -1;
+    }
+    tm_proto_set_timeout_scale(p, k);
+  }
+  if (reply && *reply) {
+    if (tm_parse_long(reply, 1, 60000, &ms) < 0) {
+      snprintf(err, errlen, "TEACHMOVER_REPLY_MS=\"%.40s\" is not an integer in 1..60000",
+               reply);
+      return -1;
+    }
+    tm_proto_set_reply_ms(p, (int)ms);
+  }
+  return 0;
+}
+
 tm_proto *tm_proto_open(const char *port, char *err, size_t errlen)
 {
   tm_link *l = tm_link_open(port, err, errlen);
@@ -322,6 +348,10 @@ tm_proto *tm_proto_open(const char *port, char *err, size_t errlen)
   if (l && p == NULL) {
     snprintf(err, errlen, "out of memory");
     tm_link_close(l);
+  }
+  if (p && env_timeouts(p, err, errlen) < 0) {
+    tm_proto_close(p);
+    return NULL;
   }
   return p;
 }

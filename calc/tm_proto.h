@@ -117,6 +117,12 @@ int tm_proto_unpack(const int16_t w[TM_PROG_WORDS], int *speed, int32_t pos[TM_N
 
 typedef struct tm_proto tm_proto;
 
+/* Open PORT.  $TEACHMOVER_TIMEOUT_SCALE (0.001..1000, multiplies motion
+** timeouts) and $TEACHMOVER_REPLY_MS (1..60000, the wait for a reply
+** without motion, default 2000) are read here, so every program that opens
+** a TeachMover port honours them (calc, calc.so, micc --download); a value
+** that is not a number in range is refused: NULL, and ERR names the
+** variable.  NULL and ERR on any other failure too. */
 tm_proto *tm_proto_open(const char *port, char *err, size_t errlen);
 tm_proto *tm_proto_wrap(tm_link *link);      /* takes ownership of LINK */
 void tm_proto_close(tm_proto *p);
