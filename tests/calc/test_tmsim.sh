@@ -76,13 +76,15 @@ t1=$(date +%s.%N)
 check "--instant: a 35 s move at once" awk -v a="$t0" -v b="$t1" 'BEGIN { exit !(b - a < 1) }'
 stop_tmsim i
 
-# Arm time: 1095 half-steps at speed 15 (240) take 2.19 s on the real arm.
-start_tmsim t --speed-factor 0.5
+# Arm time: 1095 half-steps at speed 15 (240) take 2.19 s on the real arm,
+# 0.438 s at --speed-factor 0.2.  It cannot be quicker; the upper bound
+# (real time would be 2.19 s) is wide, for a busy machine.
+start_tmsim t --speed-factor 0.2
 t0=$(date +%s.%N)
 "$CALC" --port "$TMP/t" --speed 15 move 5 0 5 -90 0 0 >/dev/null
 t1=$(date +%s.%N)
-check "a move takes arm time x speed factor (about 1.1 s)" \
-    awk -v a="$t0" -v b="$t1" 'BEGIN { d = b - a; exit !(d > 0.9 && d < 3) }'
+check "a move takes arm time x speed factor (0.438 s; at least that, well under 2.19 s)" \
+    awk -v a="$t0" -v b="$t1" 'BEGIN { d = b - a; exit !(d >= 0.438 && d < 2) }'
 stop_tmsim t
 
 finish
