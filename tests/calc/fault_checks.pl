@@ -33,7 +33,12 @@ row('split bytes',        'split 15',  done,   "").
 %   check's @READ or reached a busy host in front of that @READ's reply.
 row('duplicated reply',   'duplicate', failed, "but the move was not confirmed: duplicated reply (2 replies to one @STEP)").
 row('early done',         'early',     failed, "but the move was not confirmed: duplicated reply (2 replies to one @STEP)").
-row('line noise',         'noise',     failed, "line noise (3 stray bytes").
+%   Line noise is named with the same words however it reaches the host:
+%   with the move's reply, or (noise next) glued in front of the reply to
+%   the @READ that checks it, as a host that read late used to see it.
+row('line noise',         'noise',     failed, "but the move was not confirmed: line noise (3 stray bytes \"\\x15\\xfe\\x80\" after the reply to @STEP)").
+row('line noise, late',   'noise next', failed, "but the move was not confirmed: line noise (3 stray bytes \"\\x15\\xfe\\x80\" after the reply to @STEP)").
+row('line noise, before', 'noise before', failed, "but the move was not confirmed: line noise (3 stray bytes \"\\x15\\xfe\\x80\" before the reply to @STEP)").
 row('STOP key',           'stop',      failed, "] before reaching [6,0,3]: STOP key (the move was aborted on the pendant)").
 row('joint limit',        'limit',     failed, "] before reaching [6,0,3]: joint limit (the controller cut the move short)").
 row('limit, no motion',   'limit 0',   failed, "the arm did not move from [").
