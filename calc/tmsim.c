@@ -80,8 +80,8 @@
 ** tmsim keeps the slave side open itself, so a client may close the port
 ** and open it again (robot_connect after a failure) without losing the arm.
 **
-** Exit status: 0 quit on a signal, 1 a failure (no pty, --link exists, a
-** file that cannot be opened), 2 bad usage.
+** Exit status: 0 quit on a signal; 1 a failure (no pty, --link exists, a
+** file that cannot be opened); 2 bad usage.
 */
 #include "tmsim_arm.h"
 
@@ -716,8 +716,8 @@ static void help(void)
     "                 move, which runs on); a new pty takes its place at --link\n"
     "\n"
     "Signals: SIGUSR1 is the STOP key; SIGTERM and SIGINT quit.\n"
-    "Exit status: 0 quit on a signal, 1 a failure (no pty, --link exists, a file\n"
-    "that cannot be opened), 2 bad usage.\n");
+    "Exit status: 0 quit on a signal; 1 a failure (no pty, --link exists, a file\n"
+    "that cannot be opened); 2 bad usage.\n");
 }
 
 /* Bad usage: PROG: MESSAGE, the synopsis, exit status 2. */
