@@ -83,16 +83,10 @@ test_calc: test_calc.c tmsim_arm.c tmsim_arm.h $(LINK_CORE_SRC) $(LINK_CORE_HDR)
 bench_link: bench_link.c libtmlink.a $(KIN_LIB)
 	$(CC) $(LINK_CFLAGS) $(LDFLAGS) -o $@ bench_link.c libtmlink.a $(KIN_LIB) $(LINK_LIBS)
 
-# Every suite runs; the status is the worst.  Each test is bounded by timeout.
+# Every suite runs, all at once (tests/calc/run.sh; RUN_JOBS=1: one at a
+# time), each bounded by timeout; the status is the worst.
 link-test: $(LINK_TESTS) $(LINK_PROGS)
-	@st=0; \
-	for t in $(LINK_TESTS); do \
-	  echo "== calc/$$t"; timeout 120 ./$$t 2>&1 || { echo "FAILED: calc/$$t"; st=1; }; \
-	done; \
-	for s in $(LINK_SCRIPTS); do \
-	  echo "== $$s"; timeout 300 sh $$s 2>&1 || { echo "FAILED: $$s"; st=1; }; \
-	done; \
-	exit $$st
+	@sh ../tests/calc/run.sh $(addprefix ./,$(LINK_TESTS)) $(LINK_SCRIPTS)
 
 link-bench: bench_link tmsim
 	timeout 120 ./bench_link

@@ -91,12 +91,18 @@ same "$(readlink "$TMP/swap")" "$TMP/user-file" "tmsim leaves a link that is no 
 
 # -- the fuzz targets stop on undefined behaviour --------------------------------
 mk() { env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s --no-print-directory -C "$ROOT/calc" "$@"; }
-flags() { mk --eval 'print-%: ; @echo $($*)' "print-$1"; }
+# one make run prints the three variables, one per line, and the fuzz
+# targets' build commands (-n -B: nothing is built)
+mk --eval 'print-%: ; @echo $($*)' print-KIN_FUZZFLAGS print-LINK_FUZZFLAGS print-KIN_FUZZCC \
+   >"$TMP/flags"
+mk -n -B fuzz_kin fuzz_link >"$TMP/fuzzcmds"
+flags() { case $1 in KIN_FUZZFLAGS) sed -n 1p "$TMP/flags" ;; LINK_FUZZFLAGS) sed -n 2p "$TMP/flags" ;;
+                     KIN_FUZZCC) sed -n 3p "$TMP/flags" ;; esac; }
 for v in KIN_FUZZFLAGS LINK_FUZZFLAGS; do
     case " $(flags $v) " in *" -fno-sanitize-recover=all "*) ok "$v has -fno-sanitize-recover=all" ;;
                             *) bad "$v has -fno-sanitize-recover=all (got '$(flags $v)')" ;; esac
 done
-same "$(mk -n -B fuzz_kin fuzz_link | grep -c -e '-fno-sanitize-recover=all')" 2 \
+same "$(grep -c -e '-fno-sanitize-recover=all' "$TMP/fuzzcmds")" 2 \
      "fuzz_kin and fuzz_link are built with it"
 FUZZCC=$(flags KIN_FUZZCC)
 if command -v "$FUZZCC" >/dev/null 2>&1; then
