@@ -35,6 +35,7 @@
 #include <string.h>
 
 #include "calc_core.h"
+#include "rvg_cli.h"
 
 #ifndef RVG_VERSION
 #error "RVG_VERSION is not defined: build with calc/Makefile, which passes it"
@@ -104,19 +105,16 @@ static void help(void)
     "answers: the reason also on stderr); 2 bad usage.\n");
 }
 
-/* Bad usage: PROG: MESSAGE, the synopsis, exit status 2. */
+/* Bad usage: PROG: MESSAGE and the --help hint (rvg_cli.h), exit status 2. */
 static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static int usage_error(const char *fmt, ...)
 {
+  char msg[512];
   va_list ap;
-  fprintf(stderr, "%s: ", prog);
   va_start(ap, fmt);
-  vfprintf(stderr, fmt, ap);
+  vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  fputc('\n', stderr);
-  fprintf(stderr, synopsis, prog);
-  fprintf(stderr, "Try '%s --help' for more information.\n", prog);
-  return 2;
+  return rvg_cli_usage_error(prog, "%s", msg);
 }
 
 /* A bad argument: say which, exit status 2. */
@@ -255,11 +253,8 @@ static int parse_args(int argc, char **argv, const char **port, int *speed,
       break;
     case 'h': help(); return fflush(stdout) == 0 ? 0 : 1;
     case 'V': printf("%s (RVG System) %s\n", prog, RVG_VERSION); return fflush(stdout) == 0 ? 0 : 1;
-    case ':': return usage_error("option '%s' needs an argument", argv[optind - 1]);
     case -1: pos[(*npos)++] = argv[optind++]; break;   /* not reached: "+" and a[0] == '-' */
-    default:
-      if (optopt > 0 && optopt < 256) return usage_error("unknown option '-%c'", optopt);
-      return usage_error("unknown option '%.40s'", argv[optind - 1]);
+    default: return rvg_cli_bad_option(prog, c, argv, options);
     }
   }
   return -1;
@@ -274,10 +269,7 @@ int main(int argc, char **argv)
   calc *c;
   char **pos = calloc((size_t)(argc > 0 ? argc : 1), sizeof *pos);
 
-  if (argc > 0 && argv[0] && *argv[0]) {
-    const char *slash = strrchr(argv[0], '/');
-    prog = slash && slash[1] ? slash + 1 : argv[0];
-  }
+  prog = rvg_cli_progname(argc > 0 ? argv[0] : NULL, "calc");
   if (pos == NULL) { fprintf(stderr, "%s: out of memory\n", prog); return 1; }
   if ((rc = parse_args(argc, argv, &port, &speed, pos, &npos)) >= 0) { free(pos); return rc; }
   if (npos == 0) { free(pos); return usage_error("no command (ik, fk, read, move, close, reset, qdump or run)"); }

@@ -84,6 +84,7 @@
 ** file that cannot be opened); 2 bad usage.
 */
 #include "tmsim_arm.h"
+#include "rvg_cli.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -720,16 +721,12 @@ static void help(void)
     "that cannot be opened); 2 bad usage.\n");
 }
 
-/* Bad usage: PROG: MESSAGE, the synopsis, exit status 2. */
+/* Bad usage: PROG: MESSAGE and the --help hint (rvg_cli.h), exit status 2. */
 static int usage_error(const char *fmt, const char *a, const char *b)
 {
-  int w = (int)strlen(prog);
-  fprintf(stderr, "%s: ", prog);
-  fprintf(stderr, fmt, a, b);
-  fputc('\n', stderr);
-  fprintf(stderr, synopsis, prog, w, "", w, "", prog);
-  fprintf(stderr, "Try '%s --help' for more information.\n", prog);
-  return 2;
+  char msg[512];
+  snprintf(msg, sizeof msg, fmt, a, b);
+  return rvg_cli_usage_error(prog, "%s", msg);
 }
 
 static int bad_value(const char *opt, const char *v, const char *want)
@@ -798,13 +795,7 @@ static int parse_args(tmsim *t, int argc, char **argv, int *quiet)
     case 'q': *quiet = 1; break;
     case 'h': help(); return fflush(stdout) == 0 ? 0 : 1;
     case 'V': printf("%s (RVG System) %s\n", prog, RVG_VERSION); return fflush(stdout) == 0 ? 0 : 1;
-    case ':': return usage_error("option '%s' needs an argument%s", argv[optind - 1], "");
-    default:
-      if (optopt > 0 && optopt < 256) {
-        char opt[3] = { '-', (char)optopt, '\0' };
-        return usage_error("unknown option '%s'%s", opt, "");
-      }
-      return usage_error("unknown option '%.40s'%s", argv[optind - 1], "");
+    default: return rvg_cli_bad_option(prog, c, argv, options);
     }
   }
   if (optind < argc) return usage_error("unexpected argument '%.40s'%s", argv[optind], "");
@@ -823,10 +814,7 @@ int main(int argc, char **argv)
   sigset_t block, unblocked;
   int quiet = 0, rc;
 
-  if (argc > 0 && argv[0] && *argv[0]) {
-    const char *slash = strrchr(argv[0], '/');
-    prog = slash && slash[1] ? slash + 1 : argv[0];
-  }
+  prog = rvg_cli_progname(argc > 0 ? argv[0] : NULL, "tmsim");
   tmsim_arm_init(&t.arm);
   t.factor = 0.01;
   if ((rc = parse_args(&t, argc, argv, &quiet)) >= 0) return rc;

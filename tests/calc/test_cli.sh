@@ -13,7 +13,7 @@
 # --help prints appears in them, spelled \-\-option in the source.
 . "$(dirname "$0")/lib.sh"
 MANDIR="$ROOT/docs/man"
-VERSION=$(sed -n 's/^VERSION *:= *//p' "$ROOT/Makefile")
+VERSION=$(sed -n 's/^VERSION *:= *//p' "$ROOT/config.mk")
 ln -s "$CALC" "$TMP/rvg-calc"
 RVG_CALC="$TMP/rvg-calc"
 export TEACHMOVER_REPLY_MS=400 TEACHMOVER_TIMEOUT_SCALE=0.05
@@ -37,7 +37,7 @@ for p in "$CALC" "$RVG_CALC" "$TMSIM"; do
     out=$("$p" --no-such-option 2>"$TMP/err"); rc=$?
     same "$rc:$out" "2:" "$name --no-such-option: status 2, nothing on stdout"
     same "$(head -1 "$TMP/err")" "$name: unknown option '--no-such-option'" "$name --no-such-option: named on stderr after '$name:'"
-    check "$name --no-such-option: the usage follows on stderr" grep -q "^usage: $name " "$TMP/err"
+    check "$name --no-such-option: the --help hint follows on stderr" grep -q "^Try '$name --help' for more information.$" "$TMP/err"
     out=$("$p" -x 2>"$TMP/err"); rc=$?
     same "$rc:$(head -1 "$TMP/err")" "2:$name: unknown option '-x'" "$name -x: status 2, named"
     out=$("$p" "$needs" 2>"$TMP/err"); rc=$?

@@ -62,8 +62,8 @@ done
 check "a refused tmsim made no link" [ ! -e "$TMP/never" -a ! -L "$TMP/never" ]
 refused 'tmsim: --object "5" is not a width in inches, 0..3' "$TMSIM" --object 5 --quiet
 refused 'tmsim: --object "nan"' "$TMSIM" --object nan --quiet
-refused 'usage: tmsim' "$TMSIM" --speed-factor
-refused 'usage: tmsim' "$TMSIM" --bogus
+refused "tmsim: option '--speed-factor' needs an argument" "$TMSIM" --speed-factor
+refused "tmsim: unknown option '--bogus'" "$TMSIM" --bogus
 
 # -- tmsim --link: never delete what it did not create -------------------------
 echo "mine" >"$TMP/user-file"
