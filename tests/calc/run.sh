@@ -11,20 +11,23 @@
 # another suite; the unit tests touch no file at all.  So they run
 # concurrently, and the whole takes about as long as the longest suite
 # instead of the sum.  The outputs are printed whole, in the order given,
-# each under "== SUITE", a failed one followed by "FAILED: SUITE"; the
-# status is 1 if any failed.  RUN_JOBS=1 runs them one at a time.
+# each under "== SUITE (N s)", a failed one followed by "FAILED: SUITE";
+# the status is 1 if any failed.  RUN_JOBS=1 runs them one at a time.
 out=$(mktemp -d "${TMPDIR:-/tmp}/calc-run.XXXXXX") || exit 2
 pids=""
 trap 'for p in $pids; do kill "$p" 2>/dev/null; done; rm -rf "$out"' EXIT
 trap 'exit 2' INT TERM
 i=0
-# one SUITE, its output in $out/I.txt, its status in $out/I.rc
+# one SUITE, its output in $out/I.txt, its status in $out/I.rc, how many
+# seconds it took in $out/I.s
 suite() {
+    t0=$(date +%s)
     case $1 in
     *.sh) timeout 300 sh "$1" >"$out/$2.txt" 2>&1 ;;
     *)    timeout 120 "$1" >"$out/$2.txt" 2>&1 ;;
     esac
     echo $? >"$out/$2.rc"
+    echo $(($(date +%s) - t0)) >"$out/$2.s"
 }
 for s in "$@"; do
     i=$((i + 1))
@@ -40,7 +43,7 @@ pids=""
 st=0 i=0
 for s in "$@"; do
     i=$((i + 1))
-    echo "== $s"
+    echo "== $s ($(cat "$out/$i.s" 2>/dev/null) s)"
     cat "$out/$i.txt"
     rc=$(cat "$out/$i.rc" 2>/dev/null)
     [ "$rc" = 0 ] || { echo "FAILED: $s (status ${rc:-none})"; st=1; }
