@@ -527,6 +527,24 @@ static void step_not_sent_over_noise(void **state)
   assert_int_equal(tm_proto_fault(p), TM_FAULT_DUPLICATE);
 }
 
+/* A full line's worth of stray bytes with no CR (fuzz_link found the
+** piece of 160 written one past its end): refused, named, no overflow. */
+static void step_not_sent_over_a_long_noise(void **state)
+{
+  tm_proto *p = *state;
+  tm_link *l = tm_proto_link(p);
+  tm_proto_result r;
+  char junk[2 * TM_LINE_MAX + 1];
+  memset(junk, ')', sizeof junk - 1);
+  junk[sizeof junk - 1] = '\0';
+  tm_link_fake_reply(l, 1, junk);               /* readable now */
+  tm_link_fake_reply(l, 2, "1\r10,20,30,40,50,60,0\r");
+  assert_int_equal(tm_proto_step(p, 221, MOVE, -1, &r), TM_PROTO_FAULT);
+  assert_int_equal(r.fault, TM_FAULT_NOISE);
+  assert_non_null(strstr(r.why, "320 stray bytes"));
+  assert_int_equal(count(tm_link_fake_sent(l), "@STEP"), 0);
+}
+
 /* No reply, and the registers read back as zero: the controller restarted. */
 static void step_controller_restart(void **state)
 {
@@ -777,6 +795,7 @@ int main(void)
     cmocka_unit_test_setup_teardown(step_noise_inside_a_line_is_garbage, setup, teardown),
     cmocka_unit_test_setup_teardown(noise_in_front_of_other_replies, setup, teardown),
     cmocka_unit_test_setup_teardown(step_not_sent_over_noise, setup, teardown),
+    cmocka_unit_test_setup_teardown(step_not_sent_over_a_long_noise, setup, teardown),
     cmocka_unit_test_setup_teardown(step_controller_restart, setup, teardown),
     cmocka_unit_test(short_reply_timeout),
     cmocka_unit_test_setup_teardown(step_overlong_garbage, setup, teardown),

@@ -485,7 +485,7 @@ static int take_stray(tm_proto *p)
   if (!drained && tm_link_flush_input(p->link) < 0) return link_fail(p);
   for (size_t a = 0; a < k;) {               /* CR/LF-separated pieces */
     size_t b = a;
-    char piece[TM_LINE_MAX];
+    char piece[TM_LINE_MAX + 1];               /* up to all of buf, and its NUL */
     while (b < k && buf[b] != '\r' && buf[b] != '\n') b++;
     if (b > a) {
       memcpy(piece, buf + a, b - a);
