@@ -64,13 +64,14 @@ test:
 	  echo "make test: all suites passed"; \
 	else echo "make test: FAILED (see the suites marked FAILED above)"; exit 1; fi
 
-suites: $(addprefix suite-,static hygiene prolog $(PARTS) man install)
+# Longest first, so that two at a time finish together.
+suites: $(addprefix suite-,rvg-c prolog micc calc man install hygiene static)
 
 # One suite: run it, then check /dev/null, naming the suite.
 define suite
-	@echo "== suite $(1)"; \
-	if $(2); then echo "== suite $(1): passed"; \
-	else echo "== suite $(1): FAILED"; st=1; fi; \
+	@echo "== suite $(1)"; t0=$$(date +%s); \
+	if $(2); then r=passed; else r=FAILED; st=1; fi; \
+	echo "== suite $(1): $$r in $$(( $$(date +%s) - t0 )) s"; \
 	sh tests/devnull.sh "$(1)" || st=1; exit $${st:-0}
 endef
 

@@ -53,12 +53,16 @@ micc_bench: $(OBJS) micc_bench.o $(CALC)/libtmkin.a
 micc_fuzz: $(SRCS) micc_fuzz.c $(HDRS) $(CALC)/tm_kin.c
 	$(FUZZCC) $(FUZZSAN) $(CSTD) -I$(CALC) -o $@ $(SRCS) micc_fuzz.c $(CALC)/tm_kin.c -lm
 
-# Both builds run every test; the status is the worse of the two.
+# Both builds run every test, at the same time (each run has its own
+# scratch folder); their outputs are printed one after the other and the
+# status is the worse of the two.
 test: micc micc-san
-	@st=0; \
-	sh ../tests/micc/run.sh ./micc || st=1; \
+	@st=0; o=$$(mktemp -d "$${TMPDIR:-/tmp}/micc-both.XXXXXX") || exit 2; \
+	sh ../tests/micc/run.sh ./micc > $$o/plain 2>&1 & p=$$!; \
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  sh ../tests/micc/run.sh ./micc-san || st=1; \
+	  sh ../tests/micc/run.sh ./micc-san > $$o/san 2>&1 || st=1; \
+	wait $$p || st=1; \
+	echo "== micc"; cat $$o/plain; echo "== micc-san"; cat $$o/san; rm -rf $$o; \
 	exit $$st
 
 bench: micc_bench micc

@@ -23,7 +23,10 @@ has() { printf '%s\n' "$1" | grep -q -- "$2"; }
 dry=$(make -n all 2>&1)
 check "make -n all runs no dpkg" sh -c '! printf "%s" "$1" | grep -q "dpkg"' _ "$dry"
 check "make -n all runs no apt-get" sh -c '! printf "%s" "$1" | grep -q "apt-get"' _ "$dry"
-check "make -n test runs make deps first" sh -c 'make -n test 2>&1 | head -3 | grep -q "deps"'
+# (read from the Makefile: `make -n test` would run the suites for real,
+# since every recipe line that holds $(MAKE) runs under -n)
+check "make test and make run call make deps first" \
+    sh -c 'for t in test run; do sed -n "/^$t:/{n;p;}" Makefile | grep -q "MAKE.* deps\$" || exit 1; done'
 
 # header -> the objects that include it, part by part
 rebuilds() {  # rebuilds PART TARGET HEADER OBJECT...
