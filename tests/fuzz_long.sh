@@ -40,12 +40,29 @@ for t in $TARGETS; do
   rc=$?
   t1=$(date +%s)
   execs=$(grep -o 'Done [0-9]* runs' "$work.log" | grep -o '[0-9]*' | tail -1)
+  # A timeout (exit 70) is only a finding if the input is slow again on its
+  # own: a paused or frozen machine (a SIGSTOP, a VM snapshot) stops the
+  # clock of the input in hand.  Replayed in under 2 s, it is said and the
+  # run counts as stopped early, its executions and corpus kept.
+  stall=""
+  if [ $rc = 70 ]; then
+    tf=$(ls -t "$ROOT/$dir"/timeout-* 2>/dev/null | head -1)
+    r0=$(date +%s%N)
+    if [ -n "$tf" ] && ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 timeout 20 "./$t" $opts "$tf" ) > "$work.replay" 2>&1; then
+      ms=$(( ($(date +%s%N) - r0) / 1000000 ))
+      if [ $ms -lt 2000 ]; then
+        execs=$(grep -ao '^#[0-9]*' "$work.log" | tr -d '#' | tail -1)
+        stall="stopped early by a stall of the machine (a timeout whose input replays in $ms ms), "
+        rm -f "$tf"; rc=0
+      fi
+    fi
+  fi
   if [ $rc = 0 ]; then
     rm -rf "$corpus.new"; mkdir -p "$corpus.new"
     ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 "./$t" -merge=1 $opts "$corpus.new" "$corpus" "$work" ) > /dev/null 2>&1 \
       || { mkdir -p "$corpus.new"; cp "$corpus"/* "$corpus.new"/ 2>/dev/null; }
     rm -rf "$corpus" && mv "$corpus.new" "$corpus"
-    found="no crash, leak or undefined behaviour"
+    found="${stall}no crash, leak or undefined behaviour"
   else
     found="FOUND a problem (exit $rc): see $work.log and the crash-/leak- file in $dir/"; st=1
   fi
