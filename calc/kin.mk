@@ -45,11 +45,11 @@ bench_kin: bench_kin.c $(KIN_LIB) $(KIN_HDR)
 fuzz_kin: fuzz_kin.c tm_kin.c $(KIN_HDR) kin.mk
 	$(FUZZCC) $(KIN_FUZZFLAGS) -o $@ fuzz_kin.c tm_kin.c $(KIN_LIBS)
 
-# Both builds run, at once (tests/calc/run.sh); the status is the worse of
+# Both builds run, at once (tests/run_suites.sh); the status is the worse of
 # the two.  Without Check's fork per test (CK_FORK=no): forking an ASan
 # process costs more than the tests do; any failure still fails the run.
 kin-test: test_kin test_kin_san
-	@UBSAN_OPTIONS=halt_on_error=1 CK_FORK=no sh ../tests/calc/run.sh ./test_kin ./test_kin_san
+	@UBSAN_OPTIONS=halt_on_error=1 CK_FORK=no sh ../tests/run_suites.sh ./test_kin ./test_kin_san
 
 kin-bench: bench_kin
 	./bench_kin

@@ -83,10 +83,10 @@ test_calc: test_calc.c tmsim_arm.c tmsim_arm.h $(LINK_CORE_SRC) $(LINK_CORE_HDR)
 bench_link: bench_link.c libtmlink.a $(KIN_LIB)
 	$(CC) $(LINK_CFLAGS) $(LDFLAGS) -o $@ bench_link.c libtmlink.a $(KIN_LIB) $(LINK_LIBS)
 
-# Every suite runs, all at once (tests/calc/run.sh; RUN_JOBS=1: one at a
+# Every suite runs, all at once (tests/run_suites.sh; RUN_JOBS=1: one at a
 # time), each bounded by timeout; the status is the worst.
 link-test: $(LINK_TESTS) $(LINK_PROGS)
-	@sh ../tests/calc/run.sh $(addprefix ./,$(LINK_TESTS)) $(LINK_SCRIPTS)
+	@sh ../tests/run_suites.sh $(addprefix ./,$(LINK_TESTS)) $(LINK_SCRIPTS)
 
 link-bench: bench_link tmsim
 	timeout 120 ./bench_link

@@ -61,17 +61,16 @@ rvg-asan: $(APP_SAN)
 test_unit: test_unit.san.o $(CORE_SAN)
 	$(CC) -O1 -g $(SAN) $(LDFLAGS) -o $@ test_unit.san.o $(CORE_SAN) -lcmocka -lm
 
-# The C tests run under ASan/UBSan.  The embedded SWI-Prolog keeps its
-# heap until exit, so runs of rvg-asan set ASAN_OPTIONS=detect_leaks=0.
+# The C tests run under ASan/UBSan, all at once (tests/run_suites.sh: each
+# has its own scratch folder; outputs printed whole, in order).  The
+# embedded SWI-Prolog keeps its heap until exit, so runs of rvg-asan set
+# ASAN_OPTIONS=detect_leaks=0.
 test: test_unit rvg-asan rvg
-	@st=0; \
-	./test_unit 2>&1 || st=1; \
-	$(MAKE) -s --no-print-directory conformance || st=1; \
-	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/corpus.sh ./rvg-asan queue || st=1; \
-	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/corpus.sh ./rvg-asan backtrack || st=1; \
-	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/e2e.sh ./rvg-asan || st=1; \
-	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/requests.sh ./rvg-asan || st=1; \
-	ASAN_OPTIONS=detect_leaks=0 sh ../tests/rvg/cli.sh ./rvg-asan || st=1; \
+	@ASAN_OPTIONS=detect_leaks=0 sh ../tests/run_suites.sh \
+	  "sh ../tests/rvg/requests.sh ./rvg-asan" "sh ../tests/rvg/e2e.sh ./rvg-asan" \
+	  "sh ../tests/rvg/cli.sh ./rvg-asan" "$(MAKE) -s --no-print-directory conformance" \
+	  "sh ../tests/rvg/corpus.sh ./rvg-asan queue" "sh ../tests/rvg/corpus.sh ./rvg-asan backtrack" \
+	  ./test_unit; st=$$?; \
 	if [ $$st = 0 ]; then echo "rvg-c: all tests passed"; else echo "rvg-c: TESTS FAILED"; fi; \
 	exit $$st
 

@@ -1,10 +1,13 @@
 #!/bin/sh
-# tests/calc/run.sh: run CALC's test suites at once; report them in order.
+# tests/run_suites.sh: run test suites at once; report them in order.
 #
-#   sh tests/calc/run.sh SUITE...
+#   sh tests/run_suites.sh SUITE...
 #
-# A SUITE is a shell script (NAME.sh, run with sh, bounded by timeout 300)
-# or a test program (run as it is, bounded by timeout 120).  The suites are
+# A SUITE is a shell script (NAME.sh, run with sh, bounded by timeout 300),
+# a test program (run as it is, bounded by timeout 120), or a command line
+# with arguments ("sh ../tests/rvg/corpus.sh ./rvg-asan queue": any SUITE
+# with a space, run by sh -c, bounded by timeout 300).  CALC's and the RVG
+# engine's suites use it.  The suites are
 # independent: each script has its own temporary directory and its own
 # tmsims on their own ptys, and waits only for events (a bounded poll for a
 # file or a log line) or for the short timeouts it sets itself, never for
@@ -13,7 +16,7 @@
 # instead of the sum.  The outputs are printed whole, in the order given,
 # each under "== SUITE (N s)", a failed one followed by "FAILED: SUITE";
 # the status is 1 if any failed.  RUN_JOBS=1 runs them one at a time.
-out=$(mktemp -d "${TMPDIR:-/tmp}/calc-run.XXXXXX") || exit 2
+out=$(mktemp -d "${TMPDIR:-/tmp}/run-suites.XXXXXX") || exit 2
 pids=""
 trap 'for p in $pids; do kill "$p" 2>/dev/null; done; rm -rf "$out"' EXIT
 trap 'exit 2' INT TERM
@@ -23,6 +26,7 @@ i=0
 suite() {
     t0=$(date +%s)
     case $1 in
+    *" "*) timeout 300 sh -c "$1" >"$out/$2.txt" 2>&1 ;;
     *.sh) timeout 300 sh "$1" >"$out/$2.txt" 2>&1 ;;
     *)    timeout 120 "$1" >"$out/$2.txt" 2>&1 ;;
     esac
