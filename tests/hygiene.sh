@@ -60,6 +60,22 @@ if [ -d .git ] && command -v git >/dev/null 2>&1; then
 else
     echo "SKIPPED: tests/hygiene.sh: no git checkout here, .gitignore not checked"
 fi
+# A clone has nothing beside it: no doc or source needs ../shared/ to be
+# understood.  The peer RVG data is named only where a test uses it when
+# it is there (and where the README and docs say so); the thesis scan only
+# as the provenance of the goldens.
+if [ -d .git ]; then
+    cites=$(git grep -n '\.\./shared/' -- . ':!tests/fuzz' ':!tests/hygiene.sh' |
+        grep -v '^README.md:[0-9]*:.*peer-rvg' |
+        grep -v '^rvg-c/Makefile:[0-9]*:PEER *?= \.\./\.\./shared/peer-rvg$' |
+        grep -v '^tests/rvg/conformance' |
+        grep -v '^tests/golden/[A-Za-z-]*\.md:[0-9]*:.*shared/seed/')
+    if [ -z "$cites" ]; then ok "nothing cites ../shared/ but the optional peer data and the goldens' provenance"
+    else no "nothing cites ../shared/ but the optional peer data and the goldens' provenance"; echo "$cites" | sed 's/^/#   /'; fi
+fi
+check "the tree has its own TeachMover reference" test -s docs/teachmover.md
+check "LICENSE is there and the README says what is ours" \
+    sh -c 'grep -q "Permission is hereby granted" LICENSE && grep -q "^## What is ours" README.md'
 check "CI builds with -Werror" grep -q 'WERROR=-Werror' .ci/run
 check "CI runs the suites with make -j2" grep -q 'make -j2 .*test' .ci/run
 
