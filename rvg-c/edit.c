@@ -247,12 +247,11 @@ static void try_sentence(editor *E, const char *text)
 {
   rvg_parser p;
   rvg_sentence s;
-  char out[8192];
   if (rvg_parse_init(&p, E->g, E->x, E->strategy) < 0) return;
   if (rvg_sentence_split(&s, E->x, text) == 0) {
     rvg_parse_run(&p, &s);
-    rvg_parse_result(&p, &s, out, sizeof out);
-    printf("%s\n", out);
+    rvg_parse_write(&p, &s, stdout);
+    putchar('\n');
   }
   rvg_sentence_free(&s);
   rvg_parse_free(&p);

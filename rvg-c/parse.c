@@ -280,59 +280,66 @@ int rvg_parse_steps(const rvg_event *ev, const rvg_event ***out)
   return n;
 }
 
-size_t rvg_parse_trace(const rvg_parser *p, const rvg_sentence *s,
-                       const rvg_event *ev, char *buf, size_t size)
+/* A path's trace in the reference format, written to F piece by piece:
+** "PROD:word " for a production that took a word, "PROD:" for one that
+** did not, "storeRel:"/"restoreRel:" for the relative-clause register.
+** The space after a word is written only when another piece follows, so
+** the trace has no trailing space and needs no buffer of any size. */
+static void trace_write(const rvg_parser *p, const rvg_sentence *s,
+                        const rvg_event *ev, FILE *f)
 {
   const rvg_event **st;
-  int n = rvg_parse_steps(ev, &st);
-  size_t k = 0;
-  if (size) buf[0] = '\0';
-  if (n < 0) return 0;
+  int n = rvg_parse_steps(ev, &st), space = 0;
+  if (n < 0) return;
   for (int i = 0; i < n; i++) {
     const rvg_event *e = st[i];
-    char piece[300];
-    piece[0] = '\0';
-    if (e->kind == RVG_EV_STORE) strcpy(piece, "storeRel:");
-    else if (e->kind == RVG_EV_RESTORE) strcpy(piece, "restoreRel:");
-    else if (e->kind == RVG_EV_FIRE) {
-      if (e->word >= 0) snprintf(piece, sizeof piece, "%s:%s ", p->g->prod[e->prod].name, s->word[e->word]);
-      else snprintf(piece, sizeof piece, "%s:", p->g->prod[e->prod].name);
-    }
-    size_t l = strlen(piece);
-    if (k + l < size) memcpy(buf + k, piece, l + 1);
-    k += l;
+    const char *piece = e->kind == RVG_EV_STORE ? "storeRel:"
+                      : e->kind == RVG_EV_RESTORE ? "restoreRel:" : NULL;
+    if (piece == NULL && e->kind != RVG_EV_FIRE) continue;
+    if (space) fputc(' ', f);
+    space = 0;
+    if (piece) { fputs(piece, f); continue; }
+    fputs(p->g->prod[e->prod].name, f);
+    fputc(':', f);
+    if (e->word >= 0) { fputs(s->word[e->word], f); space = 1; }
   }
   free(st);
-  while (k > 0 && k <= size && buf[k - 1] == ' ') buf[--k] = '\0';
-  if (size && k >= size) buf[size - 1] = '\0';
-  return k;
 }
 
-void rvg_parse_result(const rvg_parser *p, const rvg_sentence *s, char *buf,
-                      size_t size)
+void rvg_parse_write(const rvg_parser *p, const rvg_sentence *s, FILE *f)
 {
-  char *t = malloc(size);
-  if (!t) { snprintf(buf, size, "out of memory"); return; }
   switch (p->status) {
     case RVG_OK:
-      rvg_parse_trace(p, s, p->path, t, size);
-      snprintf(buf, size, "parse succeeds: %s", t);
+      fputs("parse succeeds: ", f);
+      trace_write(p, s, p->path, f);
       break;
     case RVG_UNKNOWN:
-      snprintf(buf, size, "%s is not in lexicon", s->word[p->unknown]);
+      fprintf(f, "%s is not in lexicon", s->word[p->unknown]);
       break;
     case RVG_ENDFAIL:
-      snprintf(buf, size, "parse reaches end of sentence but fails to match final state");
+      fputs("parse reaches end of sentence but fails to match final state", f);
       break;
     case RVG_NOMEM:
-      snprintf(buf, size, "out of memory");
+      fputs("out of memory", f);
       break;
     default:
-      rvg_parse_trace(p, s, p->furthest, t, size);
-      snprintf(buf, size, "Parse fails at: %s", t);
+      fputs("Parse fails at: ", f);
+      trace_write(p, s, p->furthest, f);
       break;
   }
-  free(t);
+}
+
+size_t rvg_parse_result(const rvg_parser *p, const rvg_sentence *s, char *buf,
+                        size_t size)
+{
+  char *all = NULL;
+  size_t n = 0;
+  FILE *f = open_memstream(&all, &n);
+  if (f) { rvg_parse_write(p, s, f); if (fclose(f) != 0) { free(all); all = NULL; } }
+  if (all == NULL) { snprintf(buf, size, "out of memory"); return 0; }
+  if (size) snprintf(buf, size, "%s", all);
+  free(all);
+  return n;
 }
 
 /* -------------------------------------------------------- shared helpers */

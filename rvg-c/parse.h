@@ -80,12 +80,13 @@ int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
 void rvg_parse_free(rvg_parser *p);
 /* Parse one sentence; returns p->status. */
 int rvg_parse_run(rvg_parser *p, const rvg_sentence *s);
-/* Render a path's trace into buf (reference format, no trailing space). */
-size_t rvg_parse_trace(const rvg_parser *p, const rvg_sentence *s,
-                       const rvg_event *ev, char *buf, size_t size);
-/* The result line the reference prints, into buf. */
-void rvg_parse_result(const rvg_parser *p, const rvg_sentence *s, char *buf,
-                      size_t size);
+/* The result line the reference prints (its trace with no trailing
+** space, no newline), written to f whole, however long. */
+void rvg_parse_write(const rvg_parser *p, const rvg_sentence *s, FILE *f);
+/* The same line into buf (cut to size - 1 bytes); returns its whole
+** length, so that a caller can tell a cut line (>= size) from a whole one. */
+size_t rvg_parse_result(const rvg_parser *p, const rvg_sentence *s, char *buf,
+                        size_t size);
 /* Steps of a path in order; returns the count (caller frees *out). */
 int rvg_parse_steps(const rvg_event *ev, const rvg_event ***out);
 

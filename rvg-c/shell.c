@@ -55,6 +55,51 @@ static int rvg_shell_load(const rvg_options *o, rvg_grammar **g, rvg_lexicon **x
   return 0;
 }
 
+/* Standard input read a block at a time, so that the filter knows when
+** it has no line left in hand: it flushes its answers only then, before a
+** read that may block.  A file or a fast pipe gets one write per block of
+** answers; a program that writes one sentence and waits gets its answer
+** at once. */
+typedef struct line_reader {
+  char *buf;        /* the bytes read and not yet handed out */
+  size_t len;       /* bytes in buf */
+  size_t start;     /* the first byte not handed out */
+  size_t cap;       /* buf's size */
+  int eof;          /* read() said end of input (or failed) */
+} line_reader;
+
+/* The next line (its newline replaced by NUL), or NULL at the end. */
+static char *next_line(line_reader *r, size_t *n)
+{
+  for (;;) {
+    char *nl = r->len > r->start ? memchr(r->buf + r->start, '\n', r->len - r->start) : NULL;
+    if (nl || (r->eof && r->len > r->start)) {
+      char *line = r->buf + r->start;
+      size_t k = nl ? (size_t)(nl - line) : r->len - r->start;
+      line[k] = '\0';
+      r->start += k + (nl != NULL);
+      *n = k;
+      return line;
+    }
+    if (r->eof) return NULL;
+    if (r->start > 0) {               /* keep the partial line, drop the rest */
+      memmove(r->buf, r->buf + r->start, r->len - r->start);
+      r->len -= r->start;
+      r->start = 0;
+    }
+    if (r->len + 1 >= r->cap) {       /* room for a longer line (and its NUL) */
+      size_t cap = r->cap ? 2 * r->cap : 1 << 16;
+      char *b = realloc(r->buf, cap);
+      if (!b) { r->eof = 1; continue; }
+      r->buf = b;
+      r->cap = cap;
+    }
+    fflush(stdout);                   /* the read may block: answer first */
+    ssize_t got = read(STDIN_FILENO, r->buf + r->len, r->cap - r->len - 1);
+    if (got <= 0) r->eof = 1; else r->len += (size_t)got;
+  }
+}
+
 int rvg_shell_syntax(const rvg_options *o)
 {
   rvg_grammar *g;
@@ -63,25 +108,23 @@ int rvg_shell_syntax(const rvg_options *o)
   rvg_parser p;
   if (rvg_parse_init(&p, g, x, o->strategy) < 0) { fprintf(stderr, "rvg: out of memory\n"); return 1; }
   if (o->trace) p.trace = stdout;
-  char *line = NULL, *out = NULL;
-  size_t cap = 0, outsize = 1 << 16;
-  ssize_t n;
+  line_reader in = { NULL, 0, 0, 0, 0 };
+  char *line;
+  size_t len;
   int rc = 0;
-  if (!(out = malloc(outsize))) { fprintf(stderr, "rvg: out of memory\n"); return 1; }
-  while ((n = getline(&line, &cap, stdin)) >= 0) {
+  while ((line = next_line(&in, &len)) != NULL) {
     if (strchr(line, '%')) continue;          /* comment lines, as in sentin.* */
-    n = chomp(line, n);
+    ssize_t n = chomp(line, (ssize_t)len);
     if (strspn(line, " \t") == (size_t)n) continue;
     rvg_sentence s;
     if (rvg_sentence_split(&s, x, line) < 0) { fprintf(stderr, "rvg: out of memory\n"); rc = 1; break; }
     rvg_parse_run(&p, &s);
-    rvg_parse_result(&p, &s, out, outsize);
-    printf("%s\n", out);
-    fflush(stdout);
+    rvg_parse_write(&p, &s, stdout);
+    putchar('\n');
     rvg_sentence_free(&s);
   }
-  free(line);
-  free(out);
+  if (fflush(stdout) != 0) { fprintf(stderr, "rvg: cannot write the results\n"); rc = 1; }
+  free(in.buf);
   rvg_parse_free(&p);
   rvg_lex_free(x);
   rvg_syn_free(g);
@@ -153,11 +196,9 @@ static int read_answer(void *ctx, const char *prompt, char **line)
 
 static void print_trace(session *S, const rvg_sentence *s)
 {
-  char *buf = malloc(1 << 16);
-  if (!buf) return;
-  rvg_parse_result(&S->p, s, buf, 1 << 16);
-  printf("  %s\n", buf);
-  free(buf);
+  fputs("  ", stdout);
+  rvg_parse_write(&S->p, s, stdout);
+  putchar('\n');
 }
 
 /* Parse one line and hand it to Pragma; 0 on success, -1 on failure. */

@@ -123,6 +123,25 @@ check "--port that cannot connect, on a pipe: nothing ran" sh -c "! grep -q 'OK\
 printf 'quit\n' | "$RVG" edit --gram "$ROOT/lexicon/robot.syn" --lex "$ROOT/lexicon/robot.lex" >"$T/out" 2>&1
 same "rvg edit --gram --lex, quit: exit status" 0 $?
 
+# --syntax-only: a result line of any length is printed whole (no cut at a
+# buffer's size), and an answer is flushed as soon as no input is waiting,
+# so a program that writes one sentence and waits gets its answer
+SYN="--syntax-only --grammar $ROOT/lexicon/robot.syn --lexicon $ROOT/lexicon/robot.lex"
+awk 'BEGIN { s = "put the"; for (i = 0; i < 8000; i++) s = s " small"; print s " cube on part3" }' > "$T/long.txt"
+"$RVG" $SYN < "$T/long.txt" > "$T/long.out" 2>&1
+same "--syntax-only, an 80 KB result line: its length" 80097 "$(wc -c < "$T/long.out" | tr -d ' ')"
+check "--syntax-only, an 80 KB result line: it ends whole" grep -q 'NP:NAME:part3 ATTACH_PO:CLOSE:.$' "$T/long.out"
+mkfifo "$T/in"
+"$RVG" $SYN < "$T/in" > "$T/co.out" 2>&1 &
+copid=$!
+exec 7> "$T/in"
+printf 'pick up part1\n' >&7
+i=0; while [ ! -s "$T/co.out" ] && [ $i -lt 200 ]; do sleep 0.05; i=$((i + 1)); done
+check "--syntax-only: the answer comes while the input is still open" grep -q '^parse succeeds: ' "$T/co.out"
+exec 7>&-
+wait $copid
+same "--syntax-only: exit status at the end of the input" 0 $?
+
 echo "rvg cli: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
