@@ -6,8 +6,10 @@
     program times phrase/2 on each token list for about a second and
     prints words/s and ns/word, for `make bench` to set beside the RVG
     figures.  Morphology is a table lookup here too (the stems' inflected
-    forms are listed), so both sides do the same work per word except
-    tokenizing, which only the RVG side is timed for.
+    forms are listed), so both sides do the same work per word.  The
+    lexicon is first-argument indexed facts, and splitting each line into
+    its tokens is timed with the parse (bench_rvg times its tokenizer too),
+    so that the comparison is against the DCG a Prolog user would write.
 
     usage: swipl -q -g main -t halt dcg_bench.pl TOKENS
 */
@@ -24,17 +26,19 @@ main :-
     length(Sents, N),
     foldl([T,A0,A]>>(length(T,L), A is A0+L), Sents, 0, Words),
     get_time(T0),
-    bench_loop(Sents, T0, 0, Rounds, T1),
+    bench_loop(Lines, T0, 0, Rounds, T1),
     Secs is T1 - T0,
     WPS is Words*Rounds/Secs,
     NS is Secs*1e9/(Words*Rounds),
     format("dcg    swipl     ~d sentences (~d parse) ~0f words/s ~0f ns/word~n", [N, Ok, WPS, NS]).
 
-bench_loop(Sents, T0, R0, R, T) :-
-    forall(member(Toks, Sents), ignore(phrase(sentence, Toks))),
+%   Each round splits every line into its tokens and parses them: the
+%   tokenizing is timed here as it is on the RVG side.
+bench_loop(Lines, T0, R0, R, T) :-
+    forall(member(Line, Lines), ( line_tokens(Line, Toks), ignore(phrase(sentence, Toks)) )),
     R1 is R0+1,
     get_time(Now),
-    (   Now - T0 >= 1.0 -> R = R1, T = Now ; bench_loop(Sents, T0, R1, R, T) ).
+    (   Now - T0 >= 1.0 -> R = R1, T = Now ; bench_loop(Lines, T0, R1, R, T) ).
 
 line_tokens(Line, Toks) :-
     split_string(Line, " ", " ", Parts0),
@@ -70,8 +74,7 @@ complement --> number, unit.
 complement --> coord.
 pobj --> np ; number, unit ; coord.
 number --> [N], { atom(N), atom_number(N, _) }.
-number --> [N], { memberchk(N, [two,three,four,five,six,seven,eight,nine,ten,zero,fifteen,thirty,
-    forty_five,sixty,ninety,one_hundred_eighty,half]) }.
+number --> [N], { number_word(N) }.
 coord --> [C], { atom(C), sub_atom(C, 0, 1, _, '[') }.
 unit --> [U], { unit(U) } ; [].
 
@@ -105,29 +108,37 @@ opt_np --> np ; [].
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - the lexicon - - */
 
-verb(W) :- memberchk(W, [stack,pile,assemble,put,place,set,move,bring,carry,fetch,get,grab,take,
+%   lexicon(Category, Words) becomes one fact Category(Word) per word, so
+%   that a lookup is the first-argument index, as a Prolog user would
+%   write a lexicon, not a scan of a list.
+term_expansion(lexicon(C, Ws), Facts) :-
+    findall(F, ( member(W, Ws), F =.. [C, W] ), Facts).
+
+lexicon(verb, [stack,pile,assemble,put,place,set,move,bring,carry,fetch,get,grab,take,
     pick,lift,hold,approach,go,depart,raise,retract,rotate,turn,twist,open,close,grip,grasp,
     release,drop,let,remove,delete,insert,add,create,save,record,log,trace,show,display,list,
     describe,help,connect,disconnect,mate,screw,fasten,glue,weld,initialize,initialise,reset,
     quit,exit,bye,stop]).
-neg(W) :- memberchk(W, [do,not,dont]).
-particle(W) :- memberchk(W, [up,down,go]).
-noun(W) :- memberchk(W, [part,parts,block,blocks,object,objects,thing,things,piece,pieces,one,ones,
+lexicon(neg, [do,not,dont]).
+lexicon(particle, [up,down,go]).
+lexicon(noun, [part,parts,block,blocks,object,objects,thing,things,piece,pieces,one,ones,
     cube,cubes,brick,bricks,arm,gripper,hand,grip,robot,table,world,move,moves,motion,motions,
     speed,colour,color,shape,size,position,location,top,help]).
-adj(W) :- memberchk(W, [red,green,blue,yellow,white,black,small,little,tiny,medium,big,large,many,other]).
-det(W) :- memberchk(W, [the,a,an,any,some,this,how,which,what]).
-pron(W) :- memberchk(W, [it,itself,me]).
-prep(W) :- memberchk(W, [on,onto,on_top_of,upon,at,to,in,into,with,by,under,beneath,below,
+lexicon(adj, [red,green,blue,yellow,white,black,small,little,tiny,medium,big,large,many,other]).
+lexicon(det, [the,a,an,any,some,this,how,which,what]).
+lexicon(pron, [it,itself,me]).
+lexicon(prep, [on,onto,on_top_of,upon,at,to,in,into,with,by,under,beneath,below,
     underneath,from,off,of]).
-unit(W) :- memberchk(W, [degree,degrees,inch,inches]).
-conj(W) :- memberchk(W, [and,',']).
-called(W) :- memberchk(W, [called,named]).
-relpro(W) :- memberchk(W, [that,which,who]).
-cop(W) :- memberchk(W, [is,are,does]).
-wh(W) :- memberchk(W, [what,where]).
-whdet(W) :- memberchk(W, [which,what,how]).
-ving(W) :- memberchk(W, [holding]).
+lexicon(unit, [degree,degrees,inch,inches]).
+lexicon(conj, [and,',']).
+lexicon(called, [called,named]).
+lexicon(relpro, [that,which,who]).
+lexicon(cop, [is,are,does]).
+lexicon(wh, [what,where]).
+lexicon(whdet, [which,what,how]).
+lexicon(ving, [holding]).
+lexicon(number_word, [two,three,four,five,six,seven,eight,nine,ten,zero,fifteen,thirty,
+    forty_five,sixty,ninety,one_hundred_eighty,half]).
 name_word(W) :-
     atom(W),
     (   sub_atom(W, 0, 1, _, Q), memberchk(Q, ['''', '"'])
