@@ -33,7 +33,7 @@ LINK_SCRIPTS  := $(sort $(wildcard ../tests/calc/test_*.sh))
 LINK_WRAP     := $(foreach f,get_port_by_name open close free_port set_baudrate \
                    set_bits set_parity set_stopbits set_flowcontrol \
                    blocking_write blocking_read_next flush \
-                   last_error_message free_error_message,-Wl,--wrap=sp_$(f))
+                   last_error_code last_error_message free_error_message,-Wl,--wrap=sp_$(f))
 
 .PHONY: link-all link-test link-unit link-e2e link-bench link-fuzz link-clean
 

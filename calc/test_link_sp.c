@@ -7,6 +7,7 @@
 ** matter (9600 8N1, no flow control, a timeout never 0 = forever).  This
 ** reaches the error paths a real port cannot be made to take on demand.
 */
+#include <errno.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -37,6 +38,7 @@ enum sp_return __wrap_sp_blocking_write(struct sp_port *p, const void *buf, size
 enum sp_return __wrap_sp_blocking_read_next(struct sp_port *p, void *buf, size_t n,
                                             unsigned int timeout_ms);
 enum sp_return __wrap_sp_flush(struct sp_port *p, enum sp_buffer b);
+int __wrap_sp_last_error_code(void);
 char *__wrap_sp_last_error_message(void);
 void __wrap_sp_free_error_message(char *m);
 
@@ -132,6 +134,14 @@ enum sp_return __wrap_sp_flush(struct sp_port *p, enum sp_buffer b)
   (void)p;
   assert_int_equal(b, SP_BUF_INPUT);
   return mock_type(enum sp_return);
+}
+
+/* The errno behind an SP_ERR_FAIL: busy unless a test says otherwise. */
+static int last_code = EBUSY;
+
+int __wrap_sp_last_error_code(void)
+{
+  return last_code;
 }
 
 char *__wrap_sp_last_error_message(void)
@@ -259,6 +269,22 @@ static void read_paths(void **state)
   will_return(__wrap_sp_blocking_read_next, "");
   assert_int_equal(tm_link_read(l, buf, sizeof buf, 100), -1);
   assert_string_equal(tm_link_error(l), "/dev/ttyUSB0: read: Device or resource busy");
+  assert_false(tm_link_hung_up(l));
+  /* an unplugged adapter: the OS says EIO (or ENXIO, ENODEV) */
+  for (int i = 0; i < 3; i++) {
+    last_code = i == 0 ? EIO : i == 1 ? ENXIO : ENODEV;
+    expect_value(__wrap_sp_blocking_read_next, timeout_ms, 100);
+    will_return(__wrap_sp_blocking_read_next, SP_ERR_FAIL);
+    will_return(__wrap_sp_blocking_read_next, "");
+    assert_int_equal(tm_link_read(l, buf, sizeof buf, 100), -1);
+    assert_string_equal(tm_link_error(l), "/dev/ttyUSB0: port closed (hangup)");
+    assert_true(tm_link_hung_up(l));
+    expect_string(__wrap_sp_blocking_write, buf, "@READ\r");
+    will_return(__wrap_sp_blocking_write, SP_ERR_FAIL);
+    assert_int_equal(tm_link_write(l, "@READ\r", 6, 2000), -1);
+    assert_true(tm_link_hung_up(l));
+  }
+  last_code = EBUSY;
   will_return(__wrap_sp_flush, SP_OK);
   assert_int_equal(tm_link_flush_input(l), 0);
   will_return(__wrap_sp_flush, SP_ERR_ARG);

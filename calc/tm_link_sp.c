@@ -9,6 +9,7 @@
 */
 #include "tm_link.h"
 
+#include <errno.h>
 #include <libserialport.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,8 +34,16 @@ static void sp_message(char *err, size_t errlen, const char *path,
   }
 }
 
+/* A failed read or write: a line that went away (a USB adapter unplugged,
+** the far end of a pty closed: EIO, ENXIO or ENODEV from the OS) is a
+** hangup, which the protocol reports as "line closed"; any other failure
+** is a line error with the OS's message. */
 static int sp_fail(tm_link *l, const char *what, enum sp_return r)
 {
+  if (r == SP_ERR_FAIL) {
+    int code = sp_last_error_code();
+    if (code == EIO || code == ENXIO || code == ENODEV) return tm_link_hangup(l);
+  }
   sp_message(l->err, sizeof l->err, l->name, what, r);
   return -1;
 }
