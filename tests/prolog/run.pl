@@ -1,6 +1,6 @@
 /*  run.pl -- the planner's test driver: loads every suite, runs them all.
 
-    swipl --on-error=status -q -g main -t halt tests/prolog/run.pl
+    swipl --on-error=status -q -g main -t halt tests/prolog/run.pl [-- SUITE...]
 
     plunit reports on stderr; this driver adds the closing line CI reads,
     "N passed, N failed", and exits non-zero on any failure, on a load
@@ -21,8 +21,28 @@ user:message_hook(plunit(S), silent, _) :-
    atom_concat(D, '/../../prolog/planner.pl', P),
    use_module(P).
 
+%   The suites: all of them, or those named on the command line after `--`
+%   (each loads what it uses, so any of them runs alone).
+suites([test_render, test_world, test_golden, test_planner, test_worldfile, test_miclog,
+        test_boundaries, test_props, test_safety, test_pragma, test_worldfile_mutations,
+        test_launcher]).
+
+chosen(Ts) :-
+    current_prolog_flag(argv, Argv),
+    suites(All),
+    (   Argv == []
+    ->  Ts = All
+    ;   findall(T, ( member(A, Argv), atom_string(T, A) ), Ts),
+        forall(member(T, Ts),
+               (   memberchk(T, All) -> true
+               ;   format(user_error, "run.pl: no suite ~w (the suites: ~w)~n", [T, All]),
+                   halt(2)
+               ))
+    ).
+
 :- prolog_load_context(directory, D),
-   forall(member(T, [test_render, test_world, test_golden, test_planner, test_worldfile, test_miclog, test_boundaries, test_props, test_safety, test_pragma, test_worldfile_mutations, test_launcher]),
+   chosen(Ts),
+   forall(member(T, Ts),
           ( atomic_list_concat([D, '/', T, '.pl'], F), consult(F) )).
 
 %   plunit (9.0) counts neither a failed setup nor a failed cleanup: the

@@ -15,6 +15,7 @@
 :- use_module(library(readutil)).
 :- use_module('../../prolog/worldfile').
 :- use_module('../../prolog/world').
+:- use_module(util).                     % repo_path/2
 
 mangle_world_files(Files, N) :-
     repo_path('tests/worlds', D1), repo_path('tests/worlds/bad', D2),
