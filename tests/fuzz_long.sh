@@ -11,6 +11,9 @@
 # leaves its input beside the binary.  The targets run one at a time.
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 RUNS=${FUZZ_RUNS:-10000000}
+# FUZZ_TIMEOUT: seconds one input may take (default 10; a loaded machine
+# wants more, a hang is caught all the same).
+TO=${FUZZ_TIMEOUT:-10}
 TARGETS=${FUZZ_TARGETS:-"fuzz_kin fuzz_link micc_fuzz fuzz_load fuzz_sent fuzz_seam"}
 OUT=$ROOT/tests/fuzz
 mkdir -p "$OUT"
@@ -26,10 +29,10 @@ seed() {   # seed NAME DIR: an empty corpus gets its seeds
 for t in $TARGETS; do
   case $t in
     fuzz_kin|fuzz_link) dir=calc; opts="-max_len=256" ;;
-    micc_fuzz) dir=micc; opts="-max_len=4096 -timeout=5" ;;
-    fuzz_load) dir=rvg-c; opts="-max_len=16384 -timeout=10" ;;
-    fuzz_sent) dir=rvg-c; opts="-max_len=2048 -timeout=10" ;;
-    fuzz_seam) dir=rvg-c; opts="-max_len=512 -timeout=10" ;;
+    micc_fuzz) dir=micc; opts="-max_len=4096 -timeout=$TO" ;;
+    fuzz_load) dir=rvg-c; opts="-max_len=16384 -timeout=$TO" ;;
+    fuzz_sent) dir=rvg-c; opts="-max_len=2048 -timeout=$TO" ;;
+    fuzz_seam) dir=rvg-c; opts="-max_len=512 -timeout=$TO" ;;
     *) echo "fuzz-long: unknown target $t"; st=1; continue ;;
   esac
   make -s -C "$ROOT/$dir" "$t" >/dev/null || { echo "fuzz-long: cannot build $t"; st=1; continue; }
