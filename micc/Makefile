@@ -28,7 +28,7 @@ SANOBJS  := $(SRCS:.c=.san.o)
 all: micc micc-san
 
 kin:
-	$(MAKE) -C $(CALC) kin-all libtmlink.a
+	@$(MAKE) -s --no-print-directory -C $(CALC) kin-all libtmlink.a
 
 $(CALC)/libtmkin.a $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a: kin
 
