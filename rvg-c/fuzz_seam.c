@@ -39,12 +39,28 @@ static int no_answer(void *ctx, const char *prompt, char **line)
   return 0;
 }
 
+/* TREE/REL, TREE the source tree this binary was built in (rvg-c/..):
+** found from the executable, not the working directory, which is a
+** private one after start-up, and which libFuzzer's merge passes on to
+** the processes it starts. */
+static const char *tree_path(const char *rel, char *buf, size_t size)
+{
+  char exe[PATH_MAX];
+  ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n <= 0) abort();
+  exe[n] = '\0';
+  char *slash = strrchr(exe, '/');
+  if (slash) *slash = '\0';
+  snprintf(buf, size, "%s/../%s", exe, rel);
+  return buf;
+}
+
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
-  char err[1024];
+  char err[1024], syn[PATH_MAX + 32], lex[PATH_MAX + 32], pl[PATH_MAX + 32];
   (void)argc;
-  G = rvg_syn_load("../lexicon/robot.syn", err, sizeof err);
-  X = G ? rvg_lex_load(G, "../lexicon/robot.lex", err, sizeof err) : NULL;
+  G = rvg_syn_load(tree_path("lexicon/robot.syn", syn, sizeof syn), err, sizeof err);
+  X = G ? rvg_lex_load(G, tree_path("lexicon/robot.lex", lex, sizeof lex), err, sizeof err) : NULL;
   if (!X || rvg_parse_init(&P, G, X, RVG_QUEUE) < 0) { fprintf(stderr, "%s\n", err); abort(); }
   P.budget = 200000;
   char tmpl[] = "/tmp/fuzz_seam.XXXXXX";
@@ -54,7 +70,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
   close(fd);
   /* "save the moves" writes MOVES.MIC where we are: somewhere private */
   static char prolog[PATH_MAX], dir[] = "/tmp/fuzz_seam_cwd.XXXXXX";
-  if (!realpath("../prolog", prolog) || !mkdtemp(dir) || chdir(dir) < 0) abort();
+  if (!realpath(tree_path("prolog", pl, sizeof pl), prolog) || !mkdtemp(dir) || chdir(dir) < 0) abort();
   if (rvg_plan_open((*argv)[0], prolog, no_answer, NULL, err, sizeof err) < 0) {
     fprintf(stderr, "cannot start the planner: %s\n", err);
     abort();

@@ -39,7 +39,7 @@ for t in $TARGETS; do
   corpus=$OUT/$t; mkdir -p "$corpus"; seed "$t" "$corpus"
   work=$(mktemp -d "${TMPDIR:-/tmp}/fuzz-long.XXXXXX")
   t0=$(date +%s)
-  ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 "./$t" -runs="$RUNS" $opts "$work" "$corpus" ) > "$work.log" 2>&1
+  ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 "$ROOT/$dir/$t" -runs="$RUNS" $opts "$work" "$corpus" ) > "$work.log" 2>&1
   rc=$?
   t1=$(date +%s)
   execs=$(grep -o 'Done [0-9]* runs' "$work.log" | grep -o '[0-9]*' | tail -1)
@@ -51,7 +51,7 @@ for t in $TARGETS; do
   if [ $rc = 70 ]; then
     tf=$(ls -t "$ROOT/$dir"/timeout-* 2>/dev/null | head -1)
     r0=$(date +%s%N)
-    if [ -n "$tf" ] && ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 timeout 20 "./$t" $opts "$tf" ) > "$work.replay" 2>&1; then
+    if [ -n "$tf" ] && ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 timeout 20 "$ROOT/$dir/$t" $opts "$tf" ) > "$work.replay" 2>&1; then
       ms=$(( ($(date +%s%N) - r0) / 1000000 ))
       if [ $ms -lt 2000 ]; then
         execs=$(grep -ao '^#[0-9]*' "$work.log" | tr -d '#' | tail -1)
@@ -61,9 +61,16 @@ for t in $TARGETS; do
     fi
   fi
   if [ $rc = 0 ]; then
+    # The merge re-runs the fuzzer by the path it was started with, after a
+    # target may have changed directory (fuzz_seam does): an absolute path.
+    # A merge that keeps nothing of a corpus that had files failed, whatever
+    # its status: then the old corpus and this run's new inputs are kept.
     rm -rf "$corpus.new"; mkdir -p "$corpus.new"
-    ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 "./$t" -merge=1 $opts "$corpus.new" "$corpus" "$work" ) > /dev/null 2>&1 \
-      || { mkdir -p "$corpus.new"; cp "$corpus"/* "$corpus.new"/ 2>/dev/null; }
+    ( cd "$ROOT/$dir" && ASAN_OPTIONS=detect_leaks=0 "$ROOT/$dir/$t" -merge=1 $opts "$corpus.new" "$corpus" "$work" ) > "$work.merge" 2>&1
+    if [ $? != 0 ] || { [ -z "$(ls -A "$corpus.new")" ] && [ -n "$(ls -A "$corpus")$(ls -A "$work")" ]; }; then
+      echo "fuzz-long: $t: the merge kept nothing (see $work.merge); the corpus is kept whole, with this run's inputs"
+      cp "$corpus"/* "$work"/* "$corpus.new"/ 2>/dev/null
+    fi
     rm -rf "$corpus" && mv "$corpus.new" "$corpus"
     found="${stall}no crash, leak or undefined behaviour"
   else
@@ -71,6 +78,6 @@ for t in $TARGETS; do
   fi
   line="$t: ${execs:-?} executions in $((t1 - t0)) s, corpus $(ls "$corpus" | wc -l) files, $found ($(date -u +%Y-%m-%d))"
   echo "$line"; echo "$line" >> "$OUT/RESULTS"
-  [ $rc = 0 ] && rm -rf "$work" "$work.log"
+  [ $rc = 0 ] && rm -rf "$work" "$work.log" "$work.merge" "$work.replay"
 done
 exit $st
