@@ -109,6 +109,7 @@ int main(int argc, char **argv)
     return 2;
   }
   if (bench(a[0], a[1], a[2], "robot", tok)) return 1;
-  if (na == 6 && bench(a[3], a[4], a[5], "peer", NULL)) return 1;
+  /* the second grammar is the peer's when its data is there, else ours */
+  if (na == 6 && bench(a[3], a[4], a[5], strstr(a[3], "peer-rvg") ? "peer" : "arm", NULL)) return 1;
   return 0;
 }
