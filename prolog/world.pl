@@ -480,11 +480,9 @@ huge(Vs) :- member(V, Vs), abs(V) > 1000, !.
 %   A part's location: three finite numbers, |X| and |Y| at most 100 in,
 %   Z from 0 (the table) to 100 in.
 world_loc_problem(L, Why) :-
-    (   \+ ( is_list(L), length(L, 3), maplist(number, L) )
-    ->  format(atom(Why), "~q is not a location [X,Y,Z] of numbers", [L])
-    ;   \+ maplist(finite_number, L)
-    ->  display_arg(L, LT),
-        format(atom(Why), "~w is not a location: its coordinates must be finite numbers", [LT])
+    (   triple_problem(L, "~q is not a location [X,Y,Z] of numbers",
+                       "~w is not a location: its coordinates must be finite numbers", Why)
+    ->  true
     ;   L = [X,Y,Z], cell_xy(XY), cell_z(ZM),
         (   Z < -1.0e-6 -> Part = 'below the table'
         ;   ( abs(X) > XY ; abs(Y) > XY ; Z > ZM ) -> Part = 'outside the cell (|X| and |Y| at most 100 in, Z at most 100 in)'
@@ -497,11 +495,9 @@ world_loc_problem(L, Why) :-
 %   A part's orientation [Pitch,Roll,Grip], the arm's pose when it grips
 %   the part: pitch +-90 degrees, roll +-360 degrees, grip 0..3 in.
 world_ori_problem(O, Why) :-
-    (   \+ ( is_list(O), length(O, 3), maplist(number, O) )
-    ->  format(atom(Why), "~q is not an orientation [Pitch,Roll,Grip] of numbers", [O])
-    ;   \+ maplist(finite_number, O)
-    ->  display_arg(O, OT),
-        format(atom(Why), "~w is not an orientation: its values must be finite numbers", [OT])
+    (   triple_problem(O, "~q is not an orientation [Pitch,Roll,Grip] of numbers",
+                       "~w is not an orientation: its values must be finite numbers", Why)
+    ->  true
     ;   O = [P,R,G],
         (   abs(P) > 90 + 1.0e-6 -> Part = 'beyond the pitch range (+-90 degrees)'
         ;   abs(R) > 360 + 1.0e-6 -> Part = 'beyond the roll range (+-360 degrees)'
@@ -515,15 +511,26 @@ world_ori_problem(O, Why) :-
 %   A part's dimensions [L,W,H]: finite numbers from 0.01 in (what
 %   MOVES.MIC can tell apart) to 100 in.
 world_feat_problem(F, Why) :-
-    (   \+ ( is_list(F), length(F, 3), maplist(number, F) )
-    ->  format(atom(Why), "~q are not features [L,W,H] of numbers", [F])
-    ;   \+ maplist(finite_number, F)
-    ->  display_arg(F, FT),
-        format(atom(Why), "~w are not features: dimensions must be finite numbers", [FT])
+    (   triple_problem(F, "~q are not features [L,W,H] of numbers",
+                       "~w are not features: dimensions must be finite numbers", Why)
+    ->  true
     ;   member(V, F), ( V < 0.01 ; V > 100 )
     ->  display_arg(F, FT),
         format(atom(Why), "~w are not features: dimensions are 0.01 to 100 in", [FT])
     ).
+
+%   triple_problem(+T, +NotNumbers, +NotFinite, -Why) is semidet.
+%
+%   What every triple of the world (location, orientation, features) is
+%   checked for first: three numbers (else NotNumbers, a format of the
+%   term as written), all finite (else NotFinite, of the triple as shown).
+triple_problem(T, NotNumbers, _, Why) :-
+    \+ ( is_list(T), length(T, 3), maplist(number, T) ), !,
+    format(atom(Why), NotNumbers, [T]).
+triple_problem(T, _, NotFinite, Why) :-
+    \+ maplist(finite_number, T),
+    display_arg(T, TT),
+    format(atom(Why), NotFinite, [TT]).
 
 %!  world_attr_value_problem(+Value, -Why) is semidet.
 %
