@@ -212,12 +212,69 @@ static foreign_t pl_reset(term_t result)
   return PL_unify_atom_chars(result, "ok");
 }
 
+/* [X,Y,Z] of a link point, 4 decimals */
+static int put_point(term_t t, const double v[3])
+{
+  term_t l = PL_copy_term_ref(t), h = PL_new_term_ref();
+  for (int i = 0; i < 3; i++)
+    if (!PL_unify_list(l, h, l) || !PL_unify_float(h, r4(v[i]))) return FALSE;
+  return PL_unify_nil(l);
+}
+
+/* links(Base, Shoulder, Elbow, Wrist, Tip, Finger1, Finger2, Grip) */
+static int unify_links(term_t t, const tm_links *k)
+{
+  const double *pt[7] = { k->base, k->shoulder, k->elbow, k->wrist, k->tip,
+                          k->finger[0], k->finger[1] };
+  term_t a = PL_new_term_refs(8);
+  for (int i = 0; i < 7; i++)
+    if (!put_point(a + i, pt[i])) return FALSE;
+  if (!PL_put_float(a + 7, r4(k->grip))) return FALSE;
+  functor_t f = PL_new_functor(PL_new_atom("links"), 8);
+  term_t l = PL_new_term_ref();
+  return PL_cons_functor_v(l, f, a) && PL_unify(t, l);
+}
+
+/* calc_path(+From, +To, +N, -Frames): the N+1 poses of the arm's links
+** along the motion From -> To (tm_links_along), or rejected(Why) when the
+** arm cannot take one of the two points. */
+static foreign_t pl_path(term_t from, term_t to, term_t nt, term_t frames)
+{
+  tm_pose a, b;
+  tm_links k;
+  tm_status st;
+  int n;
+  if (!get_pose(from, &a) || !get_pose(to, &b) || !PL_get_integer_ex(nt, &n)) return FALSE;
+  if (n < 1 || n > 10000) return PL_domain_error("frame count 1..10000", nt);
+  term_t l = PL_copy_term_ref(frames), h = PL_new_term_ref();
+  for (int i = 0; i <= n; i++) {
+    if ((st = tm_links_along(&a, &b, i, n, &k)) != TM_OK)
+      return unify_tagged(frames, "rejected", tm_status_limit(st));
+    if (!PL_unify_list(l, h, l) || !unify_links(h, &k)) return FALSE;
+  }
+  return PL_unify_nil(l);
+}
+
+/* calc_links(+Point, -Links): the arm's links at Point, or rejected(Why). */
+static foreign_t pl_links(term_t point, term_t links)
+{
+  tm_pose p;
+  tm_links k;
+  tm_status st;
+  if (!get_pose(point, &p)) return FALSE;
+  if ((st = tm_links_pose(&p, &k)) != TM_OK)
+    return unify_tagged(links, "rejected", tm_status_limit(st));
+  return unify_links(links, &k);
+}
+
 install_t install_calc(void);
 install_t install_calc(void)
 {
   PL_register_foreign("calc_check", 2, pl_check, 0);
   PL_register_foreign("calc_ik", 2, pl_ik, 0);
   PL_register_foreign("calc_fk", 2, pl_fk, 0);
+  PL_register_foreign("calc_links", 2, pl_links, 0);
+  PL_register_foreign("calc_path", 4, pl_path, 0);
   PL_register_foreign("calc_connect", 2, pl_connect, 0);
   PL_register_foreign("calc_disconnect", 0, pl_disconnect, 0);
   PL_register_foreign("calc_connected", 0, pl_connected, 0);

@@ -523,6 +523,48 @@ START_TEST(t_delta)
 }
 END_TEST
 
+static double dist3(const double a[3], const double b[3])
+{
+  return sqrt((a[0]-b[0])*(a[0]-b[0]) + (a[1]-b[1])*(a[1]-b[1]) + (a[2]-b[2])*(a[2]-b[2]));
+}
+
+/* The links are the arm's real shape: links of the model's lengths, the
+** tip where the pose says, the fingers the opening apart, and the hand
+** at the pose's pitch; the frames of a motion start and end at its ends. */
+START_TEST(t_links)
+{
+  const tm_consts *k = tm_default_consts();
+  tm_pose p = { 8, 3, 2, -60, 30, 1.25 }, q;
+  tm_links l, f0, fn, mid;
+  double ax, dz;
+  ck_assert_int_eq(tm_links_pose(&p, &l), TM_OK);
+  ck_assert_double_eq_tol(l.shoulder[2], k->h, 1e-9);
+  ck_assert_double_eq_tol(dist3(l.shoulder, l.elbow), k->l, 1e-9);
+  ck_assert_double_eq_tol(dist3(l.elbow, l.wrist), k->l, 1e-9);
+  ck_assert_double_eq_tol(dist3(l.wrist, l.tip), k->ll, 1e-9);
+  ck_assert_double_eq_tol(l.tip[0], 8, 1e-9);
+  ck_assert_double_eq_tol(l.tip[1], 3, 1e-9);
+  ck_assert_double_eq_tol(l.tip[2], 2, 1e-9);
+  ck_assert_double_eq_tol(dist3(l.finger[0], l.finger[1]), 1.25, 1e-9);
+  ck_assert_double_eq_tol(l.grip, 1.25, 1e-9);
+  dz = l.tip[2] - l.wrist[2];
+  ax = sqrt((l.tip[0]-l.wrist[0])*(l.tip[0]-l.wrist[0]) + (l.tip[1]-l.wrist[1])*(l.tip[1]-l.wrist[1]));
+  ck_assert_double_eq_tol(atan2(dz, ax) * 180 / M_PI, -60, 1e-9);
+  q = (tm_pose){ 5, -4, 6, -90, 0, 0.5 };
+  ck_assert_int_eq(tm_links_along(&p, &q, 0, 10, &f0), TM_OK);
+  ck_assert_int_eq(tm_links_along(&p, &q, 10, 10, &fn), TM_OK);
+  ck_assert_int_eq(tm_links_along(&p, &q, 5, 10, &mid), TM_OK);
+  ck_assert_double_eq_tol(dist3(f0.tip, l.tip), 0, 1e-9);
+  ck_assert_double_eq_tol(fn.tip[1], -4, 1e-9);
+  ck_assert_double_eq_tol(dist3(mid.elbow, mid.shoulder), k->l, 1e-9);
+  ck_assert_double_eq_tol(mid.grip, (1.25 + 0.5) / 2, 1e-9);
+  q.x = 30;                                    /* out of reach: refused */
+  ck_assert_int_eq(tm_links_along(&p, &q, 1, 2, &mid), TM_ERR_REACH);
+  ck_assert_int_eq(tm_links_along(&p, &p, 3, 2, &mid), TM_ERR_ARG);
+  ck_assert_int_eq(tm_links_raw_with(k, NULL, &mid), TM_ERR_ARG);
+}
+END_TEST
+
 static Suite *kin_suite(void)
 {
   Suite *s = suite_create("tm_kin");
@@ -546,6 +588,7 @@ static Suite *kin_suite(void)
   tcase_add_test(c, t_status_strings);
   tcase_add_test(c, t_words);
   tcase_add_test(c, t_delta);
+  tcase_add_test(c, t_links);
   suite_add_tcase(s, c);
   return s;
 }

@@ -315,3 +315,67 @@ const char *tm_status_limit(tm_status s)
   }
   return "unknown status";
 }
+
+/* --- links, for drawing the arm ------------------------------------- */
+
+static void set3(double v[3], double x, double y, double z)
+{
+  v[0] = x; v[1] = y; v[2] = z;
+}
+
+tm_status tm_links_raw_with(const tm_consts *k, const double raw[TM_NMOTORS], tm_links *out)
+{
+  double t[5], P, rho, s0, c0, s1, c1, s2, c2, sp, cp, sr, cr, a[3], s[3], j[3];
+  int i, f;
+  if (k == NULL || raw == NULL || out == NULL)
+    return TM_ERR_ARG;
+  for (i = 0; i < 5; i++)
+    t[i] = raw[i] / k->c[i];
+  P = (t[3] + t[4]) / 2;
+  rho = (t[4] - t[3]) / 2;                      /* roll relative to the arm */
+  sincos(t[0], &s0, &c0);
+  sincos(t[1], &s1, &c1);
+  sincos(t[2], &s2, &c2);
+  sincos(P, &sp, &cp);
+  sincos(rho, &sr, &cr);
+  set3(out->base, 0, 0, 0);
+  set3(out->shoulder, 0, 0, k->h);
+  set3(out->elbow, k->l * c1 * c0, k->l * c1 * s0, k->h + k->l * s1);
+  set3(out->wrist, out->elbow[0] + k->l * c2 * c0, out->elbow[1] + k->l * c2 * s0,
+       out->elbow[2] + k->l * s2);
+  set3(a, cp * c0, cp * s0, sp);                /* the hand's axis, unit */
+  set3(out->tip, out->wrist[0] + k->ll * a[0], out->wrist[1] + k->ll * a[1],
+       out->wrist[2] + k->ll * a[2]);
+  /* The jaws open across the arm's plane at roll 0; rolling turns that
+  ** direction about the hand's axis (a is perpendicular to it). */
+  set3(s, -s0, c0, 0);
+  set3(j, cr * s[0] + sr * (a[1] * s[2] - a[2] * s[1]),
+       cr * s[1] + sr * (a[2] * s[0] - a[0] * s[2]),
+       cr * s[2] + sr * (a[0] * s[1] - a[1] * s[0]));
+  out->grip = (raw[5] - raw[2]) / k->c[5];
+  for (f = 0; f < 2; f++)
+    for (i = 0; i < 3; i++)
+      out->finger[f][i] = out->tip[i] + (f == 0 ? 0.5 : -0.5) * out->grip * j[i];
+  return TM_OK;
+}
+
+tm_status tm_links_pose(const tm_pose *p, tm_links *out)
+{
+  return tm_links_along(p, p, 0, 1, out);
+}
+
+tm_status tm_links_along(const tm_pose *a, const tm_pose *b, int i, int n, tm_links *out)
+{
+  const tm_consts *k = tm_default_consts();
+  double ra[TM_NMOTORS], rb[TM_NMOTORS], r[TM_NMOTORS], f;
+  tm_status st;
+  int m;
+  if (a == NULL || b == NULL || out == NULL || n < 1 || i < 0 || i > n)
+    return TM_ERR_ARG;
+  if ((st = tm_ik_raw_with(k, a, ra)) != TM_OK || (st = tm_ik_raw_with(k, b, rb)) != TM_OK)
+    return st;
+  f = (double)i / n;
+  for (m = 0; m < TM_NMOTORS; m++)
+    r[m] = ra[m] + f * (rb[m] - ra[m]);
+  return tm_links_raw_with(k, r, out);
+}

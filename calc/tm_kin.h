@@ -147,4 +147,31 @@ void tm_step_words(const tm_steps *s, int speed, int w[TM_STEP_WORDS]);
 ** *speed may be NULL. */
 int tm_words_step(const int w[TM_STEP_WORDS], tm_steps *s, int *speed);
 
+/* Where the arm's parts are, for drawing it: the joints of the same
+** forward kinematics as tm_fk_raw_with, in inches, in the pose's frame
+** (x forward, y left, z up from the table). */
+typedef struct tm_links {
+  double base[3];       /* foot of the base column, on the table */
+  double shoulder[3];   /* shoulder axis, on the base axis at height h */
+  double elbow[3];      /* elbow axis */
+  double wrist[3];      /* wrist axis */
+  double tip[3];        /* centre of the fingertips: the pose's x, y, z */
+  double finger[2][3];  /* the two fingertips, grip apart across the jaws */
+  double grip;          /* gripper opening, inches */
+} tm_links;
+
+/* The links of unrounded absolute counts (tm_ik_raw_with's output, or a
+** mix of two of them along a motion).  TM_ERR_ARG for a NULL pointer. */
+tm_status tm_links_raw_with(const tm_consts *k, const double raw[TM_NMOTORS], tm_links *out);
+
+/* The links of a pose, default constants; the status of tm_ik_check when
+** the arm cannot take the pose (*out untouched). */
+tm_status tm_links_pose(const tm_pose *p, tm_links *out);
+
+/* Frame i of n (0..n) of the motion from a to b as the arm makes it: the
+** motors' counts move together in proportion, so the path is a straight
+** line in count space, not in space.  Fails as tm_links_pose when a or b
+** cannot be taken; n must be at least 1. */
+tm_status tm_links_along(const tm_pose *a, const tm_pose *b, int i, int n, tm_links *out);
+
 #endif

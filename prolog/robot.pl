@@ -6,7 +6,9 @@
             robot_connected/0,            %
             robot_move/4,                 % +From, +To, +Speed, -Outcome
             robot_read/1,                 % -Point
-            robot_grip_agrees/2           % +Grip, +Width
+            robot_grip_agrees/2,          % +Grip, +Width
+            robot_links/2,                % +Point, -Links
+            robot_path/4                  % +From, +To, +N, -Frames
           ]).
 :- autoload(library(error), [must_be/2, type_error/2]).
 :- autoload(library(shlib), [load_foreign_library/1]).
@@ -206,6 +208,29 @@ robot_ik(Point, Counts) :-
     must_be_point(Point),
     must_have_calc,
     calc_ik(Point, Counts).
+
+%!  robot_links(+Point, -Links) is det.
+%
+%   Where the arm's parts are at Point, from CALC's forward kinematics,
+%   for drawing it: links(Base, Shoulder, Elbow, Wrist, Tip, Finger1,
+%   Finger2, Grip), each point [X,Y,Z] in inches; or rejected(Reason)
+%   when the arm cannot take Point.
+robot_links(Point, Links) :-
+    must_be_point(Point),
+    must_have_calc,
+    calc_links(Point, Links).
+
+%!  robot_path(+From, +To, +N, -Frames) is det.
+%
+%   The N+1 links/8 terms of the arm along the motion From -> To, as
+%   the arm makes it (every motor's count moves in proportion), or
+%   rejected(Reason).  N is 1..10000.
+robot_path(From, To, N, Frames) :-
+    must_be_point(From),
+    must_be_point(To),
+    must_be(between(1, 10000), N),
+    must_have_calc,
+    calc_path(From, To, N, Frames).
 
 %!  robot_close(-Outcome) is det.
 %
