@@ -124,6 +124,28 @@ e tiny        cat #ADJ sem -small..large +small attr size small
 e medium      cat #ADJ sem -small..large +medium attr size medium
 e big         cat #ADJ sem -small..large +large attr size large
 e large       cat #ADJ sem -small..large +large attr size large
+% comparatives without "than" ("a bigger one": than "it", or the held part)
+e bigger      cat NP ADJ attr cmp bigger_than
+e larger      cat NP ADJ attr cmp bigger_than
+e smaller     cat NP ADJ attr cmp smaller_than
+e littler     cat NP ADJ attr cmp smaller_than
+e taller      cat NP ADJ attr cmp taller_than
+e shorter     cat NP ADJ attr cmp shorter_than
+e wider       cat NP ADJ attr cmp wider_than
+e narrower    cat NP ADJ attr cmp narrower_than
+% superlatives: the part of the phrase's set with the most or least
+e biggest     cat NP ADJ attr sup biggest
+e largest     cat NP ADJ attr sup biggest
+e smallest    cat NP ADJ attr sup smallest
+e littlest    cat NP ADJ attr sup smallest
+e tiniest     cat NP ADJ attr sup smallest
+e tallest     cat NP ADJ attr sup tallest
+e highest     cat NP ADJ attr sup tallest
+e shortest    cat NP ADJ attr sup shortest
+e lowest      cat NP ADJ attr sup shortest
+e widest      cat NP ADJ attr sup widest
+e narrowest   cat NP ADJ attr sup narrowest
+e longest     cat NP ADJ attr sup longest
 e many        cat ADJ attr q many
 e other       cat ADJ attr other yes
 e there       cat EXIST ATTACH_Q PADJ attr kind there
@@ -135,6 +157,10 @@ e any         cat NP DET attr det a
 e some        cat NP DET attr det a
 e this        cat NP DET attr det the
 e it          cat NP PRON attr pron it
+% "than the one you are holding": the part in the gripper
+e the_one_you_are_holding  cat NP PRON attr pron held
+e the_one_you_hold         cat NP PRON attr pron held
+e the_part_you_are_holding cat NP PRON attr pron held
 e itself      cat NP PRON attr pron it
 e me          cat NP PRON attr pron me
 % ---- prepositions
@@ -155,6 +181,40 @@ e underneath  cat #PREP attr prep under
 e from        cat #PREP attr prep from
 e off         cat #PREP attr prep from
 e of          cat #PREP attr prep of
+% places, in the robot's frame (prolog/relations.pl: y is the robot's left)
+e to_the_left_of   cat #PREP attr prep left_of
+e on_the_left_of   cat #PREP attr prep left_of
+e left_of          cat #PREP attr prep left_of
+e to_the_right_of  cat #PREP attr prep right_of
+e on_the_right_of  cat #PREP attr prep right_of
+e right_of         cat #PREP attr prep right_of
+e in_front_of      cat #PREP attr prep in_front_of
+e behind           cat #PREP attr prep behind
+e in_back_of       cat #PREP attr prep behind
+e next_to          cat #PREP attr prep next_to
+e beside           cat #PREP attr prep next_to
+e alongside        cat #PREP attr prep next_to
+e near             cat #PREP attr prep near
+e near_to          cat #PREP attr prep near
+e close_to         cat #PREP attr prep near
+% comparisons (prolog/relations.pl: size is volume, width the shorter side)
+e bigger_than      cat #PREP attr prep bigger_than
+e larger_than      cat #PREP attr prep bigger_than
+e smaller_than     cat #PREP attr prep smaller_than
+e littler_than     cat #PREP attr prep smaller_than
+e taller_than      cat #PREP attr prep taller_than
+e higher_than      cat #PREP attr prep taller_than
+e shorter_than     cat #PREP attr prep shorter_than
+e lower_than       cat #PREP attr prep shorter_than
+e wider_than       cat #PREP attr prep wider_than
+e narrower_than    cat #PREP attr prep narrower_than
+e thinner_than     cat #PREP attr prep narrower_than
+e longer_than      cat #PREP attr prep longer_than
+e as_big_as        cat #PREP attr prep as_big_as
+e as_large_as      cat #PREP attr prep as_big_as
+e as_tall_as       cat #PREP attr prep as_tall_as
+e as_high_as       cat #PREP attr prep as_tall_as
+e as_wide_as       cat #PREP attr prep as_wide_as
 % ---- numbers, coordinates, names, units
 class number  cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q NUMBER
 class coord   cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q COORD

@@ -67,6 +67,7 @@
             set_attr/3,                   % +Object, +Key, +Value
             clear_attr/2,                 % +Object, +Key
             last_failure/1,               % -Reason
+            reach_problem/2,              % +[X,Y,Z], -Why
             motionCommand/3,              % the assembly flag (thesis name)
             current_world/1,              % -World (world.pl term)
             set_world/1                   % +World
@@ -294,6 +295,14 @@ part_reachable(O) :-
     ->  fail_task("~w cannot be fetched where it is: ~w", [O, R])
     ;   true
     ).
+
+%!  reach_problem(+Loc, -Why) is semidet.
+%
+%   Why placeAt(Loc) would be out of range (reachable/1's check, with the
+%   arm's present pitch, roll and grip); fails when the arm can reach it.
+%   Pragma uses it to choose spots ("put part1 next to part3").
+reach_problem(L, Why) :-
+    catch(( reachable(L), fail ), planner_failure(Why, _), true).
 
 %!  reachable(+Loc) is det.
 %

@@ -69,6 +69,7 @@
 :- use_module(motion).
 :- use_module(ask).
 :- use_module(planner).
+:- use_module(relations).
 
 :- meta_predicate pragma_set_line_reader(2).
 
@@ -300,6 +301,17 @@ attr_prop(size, V, size(V)).
 attr_prop(shape, V, shape(V)).
 attr_prop(kind, V, kind(V)).
 attr_prop(q, many, many).
+attr_prop(cmp, V, cmp(V)).
+attr_prop(sup, V, sup(M, Dir)) :- superlative_word(V, M, Dir).
+
+%   "the biggest": which measure, which end (relations.pl's measures).
+superlative_word(biggest, size, max).
+superlative_word(smallest, size, min).
+superlative_word(tallest, height, max).
+superlative_word(shortest, height, min).
+superlative_word(widest, width, max).
+superlative_word(narrowest, width, min).
+superlative_word(longest, length, max).
 
 %   'widget' and "a);x" are names; the quotes are not part of them.
 unquote(Tok, Name) :-
@@ -423,6 +435,10 @@ on_table(W, N) :- part_support(W, N, on_table).
 rel_holds(W, on, A, B) :- \+ world_held(W, A), world_rests_on(W, A, B).
 rel_holds(W, under, A, B) :- \+ world_held(W, B), world_rests_on(W, B, A).
 rel_holds(W, P, A, B) :- memberchk(P, [at, in, with]), rel_holds(W, on, A, B).
+rel_holds(W, P, A, B) :- relation_word(P), relation_holds(W, P, A, B).
+
+%   Places and comparisons (relations.pl) that a preposition names.
+relation_word(P) :- ( place_relation(P) -> true ; comparison(P, _, _) -> true ).
 
 at_point(W, N, P) :- world_object(W, N, L, _, _), same_point(L, P).
 
@@ -453,7 +469,8 @@ mod_holds(W, rel(Prep, nps([T|_])), N, Depth) :-
 
 np_candidates(W, NP, Depth, Ns) :-
     world_objects(W, All),
-    include([N]>>np_matches(W, NP, N, Depth), All, Ns).
+    include([N]>>np_matches(W, NP, N, Depth), All, Ns0),
+    (   np_prop(NP, sup(M, Dir)) -> superlative(W, M, Dir, Ns0, Ns) ; Ns = Ns0 ).
 
 %!  denote(+W, +D, +NP, -Ref) is det.
 %
@@ -462,12 +479,29 @@ np_candidates(W, NP, Depth, Ns) :-
 denote(W, d(It, Chosen), NP, Ref) :-
     (   np_prop(NP, pron(it))
     ->  ( It \== none, world_object(W, It, _, _, _) -> Ref = one(It) ; Ref = no_it )
+    ;   np_prop(NP, pron(held))
+    ->  world_held(W, H), ( H == nothing -> Ref = not_holding ; Ref = one(H) )
     ;   np_prop(NP, pron(P))
     ->  Ref = special(P)
     ;   \+ np_is_part(NP)
     ->  np_kind(NP, K), Ref = special(K)
-    ;   np_candidates(W, NP, 0, Ns),
+    ;   np_candidates(W, NP, 0, Ns0),
+        compared(W, It, NP, Ns0, Ns),
         denote_(W, NP, Ns, Chosen, Ref)
+    ).
+
+%   "a bigger one": bigger than the part last spoken of ("it"), or else
+%   than the part in the gripper; with neither, refused.
+compared(W, It, NP, Ns0, Ns) :-
+    (   np_prop(NP, cmp(Rel))
+    ->  world_held(W, H),
+        (   It \== none, world_object(W, It, _, _, _) -> Ref = It
+        ;   H \== nothing -> Ref = H
+        ;   relation_text(Rel, RT), atomic_list_concat([Cmp|_], ' ', RT),
+            upcase_first(Cmp, C), refuse('~w than what? Say, for example, "a part ~w part1".', [C, RT])
+        ),
+        include([N]>>relation_holds(W, Rel, N, Ref), Ns0, Ns)
+    ;   Ns = Ns0
     ).
 
 denote_(W, NP, [], _, Ref) :- !,
@@ -516,6 +550,7 @@ ref_one(set(_), _, error('I can only do that with one part at a time.')) :- !.
 ref_one(special(K), _, error(T)) :- !,
     format(atom(T), "I can only do that with a part, not the ~w.", [K]).
 ref_one(no_it, _, error('I don''t know what "it" refers to.')) :- !.
+ref_one(not_holding, _, error('I am not holding anything.')) :- !.
 ref_one(create(N), _, ask(create(N))) :- !.
 ref_one(none(T), _, error(M)) :- !, format(atom(M), "I don't see any ~w.", [T]).
 ref_one(not_rel(N, MT), _, error(M)) :- !, format(atom(M), "~w is not ~w.", [N, MT]).
@@ -862,15 +897,45 @@ put_reading_outcome(T, Prts, Args, reading(Os, Dest), W, D, Out, A) :-
         ;   T == fetch -> Out = goals([fetch(A)])
         ;   refuse('Where shall I put ~w?', [A])
         )
+    ;   Dest = pp(P, nps([DNP|_])), memberchk(P, [on, to, at, in, with]), np_kind(DNP, table)
+    ->  table_spot(W, A, Held, Out)
     ;   Dest = pp(P, nps([DNP|DRest])), memberchk(P, [on, to, at, in, with])
     ->  (   DRest = [_|_] -> refuse('~w can go on one part only.', [A]) ; true ),
-        (   np_kind(DNP, table) -> refuse('Where on the table? Say, for example, "at 2 5 0".') ; true ),
         part(W, D, DNP, B),
         (   A == B -> refuse('I cannot put ~w on itself.', [A]) ; true ),
         Out = goals([putOn(A, B)])
+    ;   Dest = pp(P, nps([DNP|_])), place_relation(P)
+    ->  (   np_kind(DNP, table) -> refuse('Say where on the table, or "on the table".') ; true ),
+        part(W, D, DNP, B),
+        (   A == B -> rel_word(P, RW0), refuse('I cannot put ~w ~w itself.', [A, RW0]) ; true ),
+        relation_spot(W, P, A, B, Held, Out)
     ;   (   Dest = pp(_, _) -> pp_point(W, D, Dest, L) ; arg_loc(Args, L) ),
         (   Held == A -> Out = goals([placeAt(L)]) ; Out = goals([fetchFromTo(A, L)]) )
     ).
+
+%   "put part1 next to part3", "put it on the table": a free spot the
+%   arm can reach (relations.pl's place_spot/6), said before it is done.
+relation_spot(W, P, A, B, Held, Out) :-
+    (   place_spot(W, P, A, B, spot_reachable, L)
+    ->  rel_word(P, RW),
+        format(atom(T), "I will put ~w at ~w, ~w ~w.", [A, L, RW, B]),
+        move_to_spot(A, Held, L, T, Out)
+    ;   rel_word(P, RW),
+        refuse('I can find no free place ~w ~w that I can reach for ~w.', [RW, B, A])
+    ).
+
+table_spot(W, A, Held, Out) :-
+    (   part_support(W, A, on_table) -> refuse('~w is already on the table.', [A]) ; true ),
+    (   place_spot(W, on, A, table, spot_reachable, L)
+    ->  format(atom(T), "I will put ~w on the table at ~w.", [A, L]),
+        move_to_spot(A, Held, L, T, Out)
+    ;   refuse('I can find no free place on the table that I can reach for ~w.', [A])
+    ).
+
+move_to_spot(A, Held, L, T, seq([answer(T), goals([G])])) :-
+    (   Held == A -> G = placeAt(L) ; G = fetchFromTo(A, L) ).
+
+spot_reachable(L) :- \+ planner:reach_problem(L, _).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Questions
@@ -948,6 +1013,14 @@ answer_question(is, _, Subj, Preds, _, W, D, answer(T), Focus) :- !,
     ->  denote(W, D, NP, Ref), ( Ref = one(_) ; Ref = set([_|_]) -> T = 'Yes.' ; T = 'No.' ), Focus = keep
     ;   part(W, D, NP, N), Focus = N,
         (   preds_hold(W, D, Preds, N) -> T = 'Yes.'
+        ;   member(pp(P, nps([TNP|_])), Preds), comparison(P, M, _),
+            \+ pred_holds(W, D, pp(P, nps([TNP])), N)
+        ->  part(W, D, TNP, B), measure(W, M, N, VN), measure(W, M, B, VB),
+            compared_text(M, VN, VB, CT),
+            format(atom(T), "No, ~w is ~w ~w.", [N, CT, B])
+        ;   member(pp(P, nps([TNP|_])), Preds), place_relation(P),
+            \+ pred_holds(W, D, pp(P, nps([TNP])), N)
+        ->  where_text(W, N, WT), format(atom(T), "No, ~w", [WT])
         ;   member(pred(As), Preds), member(K-_, As), memberchk(K, [colour, size, shape])
         ->  ( attr_value(W, N, K, V) -> true ; V = 'something else' ),
             format(atom(T), "No, ~w is ~w.", [N, V])
@@ -977,9 +1050,35 @@ pred_holds(W, D, pp(P, nps([T|_])), N) :- !,
 pred_holds(_, _, ving(_, _), _) :- !.
 pred_holds(_, _, _, _).
 
+upcase_first(A, U) :-
+    sub_atom(A, 0, 1, _, F), sub_atom(A, 1, _, 0, R),
+    upcase_atom(F, FU), atom_concat(FU, R, U).
+
+%   How A's measure VA compares with B's: "smaller than", "as tall as".
+compared_text(M, VA, VB, T) :-
+    (   abs(VA - VB) =< 1.0e-6 -> measure_words(M, _, _, T)
+    ;   VA > VB -> measure_words(M, T, _, _)
+    ;   measure_words(M, _, T, _)
+    ).
+
+measure_words(size, 'bigger than', 'smaller than', 'the same size as').
+measure_words(height, 'taller than', 'shorter than', 'as tall as').
+measure_words(width, 'wider than', 'narrower than', 'as wide as').
+measure_words(length, 'longer than', 'shorter than', 'as long as').
+
 rel_word(under, under) :- !.
 rel_word(at, at) :- !.
+rel_word(P, T) :- relation_text(P, T), !.
 rel_word(_, on).
+
+relation_text(left_of, 'to the left of').
+relation_text(right_of, 'to the right of').
+relation_text(behind, behind).
+relation_text(in_front_of, 'in front of').
+relation_text(next_to, 'next to').
+relation_text(near, near).
+relation_text(P, T) :-
+    comparison(P, _, _), atomic_list_concat(Ws, '_', P), atomic_list_concat(Ws, ' ', T).
 
 pp_target_text(loc(L), T) :- !, list_text(L, T).
 pp_target_text(nps([NP|_]), T) :- !, np_text(NP, T).
