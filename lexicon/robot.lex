@@ -77,7 +77,7 @@ e exit        cat VERB attr task quit
 e bye         cat VERB attr task quit
 e stop        cat VERB morph verb attr task stop
 e do          cat NOT
-e not         cat NOT
+e not         cat NOT ATTACH_Q NOTP
 e dont        cat NOT
 e please      cat POLITE
 % ---- particles
@@ -157,6 +157,34 @@ e any         cat NP DET attr det a
 e some        cat NP DET attr det a
 e this        cat NP DET attr det the
 e it          cat NP PRON attr pron it
+% "them": the last set mentioned or answered (also after "at least one of")
+e them        cat NP PRON NOUN attr pron them
+e they        cat NP PRON attr pron them
+% anything, something: any part; nothing: no part
+e anything    cat NP PRON attr pron any
+e something   cat NP PRON attr pron any
+e nothing     cat NP PRON attr pron nothing
+% quantifiers: all (every, each), both (exactly two), some (at least
+% one), none; Pragma reads attr det
+e all         cat NP DET attr det all
+e all_the     cat NP DET attr det all
+e all_of      cat NP DET attr det all
+e all_of_the  cat NP DET attr det all
+e every       cat NP DET attr det all
+e each        cat NP DET attr det all
+e each_of     cat NP DET attr det all
+e each_of_the cat NP DET attr det all
+e both        cat NP DET attr det both
+e both_the    cat NP DET attr det both
+e both_of     cat NP DET attr det both
+e both_of_the cat NP DET attr det both
+e at_least_one_of     cat NP DET attr det some
+e at_least_one_of_the cat NP DET attr det some
+e one_of      cat NP DET attr det some
+e one_of_the  cat NP DET attr det some
+e none_of     cat NP DET attr det none
+e none_of_the cat NP DET attr det none
+e no          cat NP DET attr det none
 % "than the one you are holding": the part in the gripper
 e the_one_you_are_holding  cat NP PRON attr pron held
 e the_one_you_hold         cat NP PRON attr pron held

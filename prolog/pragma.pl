@@ -302,6 +302,7 @@ attr_prop(shape, V, shape(V)).
 attr_prop(kind, V, kind(V)).
 attr_prop(q, many, many).
 attr_prop(cmp, V, cmp(V)).
+attr_prop(pron, V, pron(V)).
 attr_prop(sup, V, sup(M, Dir)) :- superlative_word(V, M, Dir).
 
 %   "the biggest": which measure, which end (relations.pl's measures).
@@ -342,12 +343,16 @@ np_add_mod(np(Ps, Ms0), M, np(Ps, Ms)) :- append(Ms0, [M], Ms).
 %     pp(Prep, Arg), ving(V, Obj); Exist true for "is there ...".
 clause_form(Frames, Forms) :-
     clause_items(Frames, Items0),
-    (   Items0 = [neg|Items1] -> Neg = true ; Items1 = Items0, Neg = false ),
-    exclude(==(neg), Items1, Items2),
-    (   memberchk(q(_), Items2)
-    ->  question_form(Items2, F), Forms = [F]
-    ;   command_forms(Items2, Neg, Forms)
+    %   "do not ..." negates the command; a "not" after a copula (in a
+    %   question or a relative clause) negates the predicate after it.
+    leading_negs(Items0, Items1, Neg),
+    (   memberchk(q(_), Items1)
+    ->  question_form(Items1, F), Forms = [F]
+    ;   command_forms(Items1, Neg, Forms)
     ).
+
+leading_negs([neg|Is0], Is, true) :- !, leading_negs(Is0, Is, _).
+leading_negs(Is, Is, false).
 
 command_forms(Items, Neg, Forms) :-
     partition([I]>>(I = verb(_,_) ; I = prt(_)), Items, VIs, Rest),
@@ -389,9 +394,12 @@ rel_clause(NP0, NP) -->
     [rel], !, rel_body(NP0, NP1), ( [endrel] -> [] ; [] ), { NP = NP1 }.
 rel_clause(NP, NP) --> [].
 
-rel_body(NP0, NP) --> [pred(As)], !, { np_add_mod(NP0, relpred(As), NP) }.
-rel_body(NP0, NP) --> [prep(P)], pp_object(Obj), !, { np_add_mod(NP0, rel(P, Obj), NP) }.
+rel_body(NP0, NP) --> [neg], rel_mod(M), !, { np_add_mod(NP0, not(M), NP) }.
+rel_body(NP0, NP) --> rel_mod(M), !, { np_add_mod(NP0, M, NP) }.
 rel_body(NP, NP) --> [].
+
+rel_mod(relpred(As)) --> [pred(As)].
+rel_mod(rel(P, Obj)) --> [prep(P)], pp_object(Obj).
 
 question_form(Items, question(Q, QNP, Subj, Preds, Exist)) :-
     Items = [q(Q)|Rest0],
@@ -403,11 +411,14 @@ question_form(Items, question(Q, QNP, Subj, Preds, Exist)) :-
     (   phrase(nps(S), Rest3, Rest4) -> Subj = S ; Subj = none, Rest4 = Rest3 ),
     phrase(preds(Preds), Rest4).
 
-preds([pred(As)|Ps]) --> [pred(As)], !, preds(Ps).
-preds([pp(P, O)|Ps]) --> [prep(P)], pp_object(O), !, preds(Ps).
-preds([ving(V, O)|Ps]) --> [ving(V)], !, ( nps(O0) -> { O = O0 } ; { O = none } ), preds(Ps).
+preds([not(P)|Ps]) --> [neg], pred(P), !, preds(Ps).
+preds([P|Ps]) --> pred(P), !, preds(Ps).
 preds(Ps) --> [_], !, preds(Ps).
 preds([]) --> [].
+
+pred(pred(As)) --> [pred(As)].
+pred(pp(P, O)) --> [prep(P)], pp_object(O).
+pred(ving(V, O)) --> [ving(V)], ( nps(O0) -> { O = O0 } ; { O = none } ).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Denote: noun phrases to objects of the world
@@ -453,6 +464,7 @@ np_matches(W, NP, N, Depth) :-
     NP = np(_, Mods),
     forall(member(M, Mods), mod_holds(W, M, N, Depth)).
 
+mod_holds(W, not(M), N, Depth) :- !, \+ mod_holds(W, M, N, Depth).
 mod_holds(W, relpred(As), N, _) :-
     forall(( member(K-V, As), memberchk(K, [colour, size, shape]) ), attr_value(W, N, K, V)).
 mod_holds(W, rel(_, loc(P)), N, _) :- at_point(W, N, P).
@@ -479,6 +491,15 @@ np_candidates(W, NP, Depth, Ns) :-
 denote(W, d(It, Chosen), NP, Ref) :-
     (   np_prop(NP, pron(it))
     ->  ( It \== none, world_object(W, It, _, _, _) -> Ref = one(It) ; Ref = no_it )
+    ;   np_prop(NP, pron(them))
+    ->  (   It = set(Ns0), include([N]>>world_object(W, N, _, _, _), Ns0, Ns), Ns \== []
+        ->  Ref = set(Ns)
+        ;   Ref = no_them
+        )
+    ;   np_prop(NP, pron(any))
+    ->  world_objects(W, Ns), Ref = set(Ns)
+    ;   np_prop(NP, pron(nothing))
+    ->  Ref = set([])
     ;   np_prop(NP, pron(held))
     ->  world_held(W, H), ( H == nothing -> Ref = not_holding ; Ref = one(H) )
     ;   np_prop(NP, pron(P))
@@ -511,11 +532,22 @@ denote_(W, NP, [], _, Ref) :- !,
     ->  mod_text(M, MT), Ref = not_rel(N, MT)
     ;   np_description(NP, T), Ref = none(T)
     ).
-denote_(_, NP, Ns, _, set(Ns)) :- ( np_prop(NP, plural) ; np_prop(NP, many) ), !.
+denote_(_, NP, Ns, _, Ref) :- np_prop(NP, det(both)), !,
+    (   Ns = [_, _] -> Ref = set(Ns) ; np_head_text(NP, T), Ref = not_both(T, Ns) ).
+denote_(_, NP, Ns, _, set(Ns)) :-
+    ( np_prop(NP, plural) ; np_prop(NP, many) ; quantified(NP, _) ), !.
 denote_(_, _, [N], _, one(N)) :- !.
 denote_(_, NP, [N|_], _, one(N)) :- np_prop(NP, det(a)), !.
 denote_(_, _, Ns, Chosen, one(N)) :- member(N, Chosen), memberchk(N, Ns), !.
 denote_(_, NP, Ns, _, which(T, Ns)) :- np_head_text(NP, T).
+
+%   The quantifier of a noun phrase: all (all, every, each, both), some
+%   (at least one of, any-thing), none (none of, no, nothing).
+quantified(NP, Q) :-
+    (   np_prop(NP, det(D)), memberchk(D-Q, [all-all, both-all, some-some, none-none]) -> true
+    ;   np_prop(NP, pron(any)) -> Q = some
+    ;   np_prop(NP, pron(nothing)) -> Q = none
+    ).
 
 np_head_text(NP, T) :-
     np_text(NP, T0), atomic_list_concat(Ws0, ' ', T0),
@@ -531,6 +563,10 @@ np_description(NP, T) :-
     maplist(mod_text, Mods, MTs),
     atomic_list_concat([H|MTs], ' ', T).
 
+mod_text(not(relpred(As)), X) :- !,
+    mod_text(relpred(As), X0), atomic_list_concat([that, is|Vs], ' ', X0),
+    atomic_list_concat([that, is, not|Vs], ' ', X).
+mod_text(not(M), X) :- !, mod_text(M, X0), atom_concat('not ', X0, X).
 mod_text(rel(P, nps([T|_])), X) :- !, np_text(T, TT), format(atom(X), "~w ~w", [P, TT]).
 mod_text(rel(P, loc(L)), X) :- !, list_text(L, LT), format(atom(X), "~w ~w", [P, LT]).
 mod_text(relpred(As), X) :- !,
@@ -551,6 +587,12 @@ ref_one(special(K), _, error(T)) :- !,
     format(atom(T), "I can only do that with a part, not the ~w.", [K]).
 ref_one(no_it, _, error('I don''t know what "it" refers to.')) :- !.
 ref_one(not_holding, _, error('I am not holding anything.')) :- !.
+ref_one(no_them, _, error('I don''t know what "them" refers to.')) :- !.
+ref_one(not_both(_, Ns), _, error(M)) :- !,
+    (   Ns == [] -> M = 'There are none of them, not two.'
+    ;   length(Ns, K), number_text(K, KT), names_text(Ns, ' and ', NT),
+        format(atom(M), "There are ~w of them, not two: ~w.", [KT, NT])
+    ).
 ref_one(create(N), _, ask(create(N))) :- !.
 ref_one(none(T), _, error(M)) :- !, format(atom(M), "I don't see any ~w.", [T]).
 ref_one(not_rel(N, MT), _, error(M)) :- !, format(atom(M), "~w is not ~w.", [N, MT]).
@@ -827,6 +869,9 @@ put_command(T, Prts, Args, W, D, Out, Focus) :-
 
 multiple_objects(fetch, _, _) :- !,
     refuse('The gripper holds one part at a time: say which one to pick up first.').
+multiple_objects(_, _, PPs) :-            % places for each: plural_put/6
+    member(pp(P, nps([Dn|_])), PPs),
+    (   place_relation(P) -> true ; memberchk(P, [on, to, at, in]), np_kind(Dn, table) ), !.
 multiple_objects(_, [A, B|_], PPs) :-
     np_text(A, TA), np_text(B, TB),
     (   member(pp(P, nps([Dn|_])), PPs), memberchk(P, [on, to, onto, at, in]), np_is_part(Dn)
@@ -877,6 +922,11 @@ reading_denotes(reading(Os, Dest), W, D) :-
     forall(member(NP, Os), ( np_is_part(NP) -> one_part(W, D, NP, _, none) ; true )),
     (   Dest = pp(_, nps([NP|_])), np_is_part(NP) -> one_part(W, D, NP, _, none) ; true ).
 
+put_reading_outcome(T, _, _, reading(Os, Dest), W, D, Out, set(Ns)) :-
+    Os = [_|_],
+    foldl([NP, Ns0, Ns1]>>( np_names(W, D, NP, Ms), append(Ns0, Ms, Ns1) ), Os, [], Ns),
+    Ns = [_, _|_], !,
+    plural_put(T, Ns, Dest, W, D, Out).
 put_reading_outcome(T, Prts, Args, reading(Os, Dest), W, D, Out, A) :-
     world_held(W, Held),
     (   Os = [NP|_]
@@ -912,6 +962,62 @@ put_reading_outcome(T, Prts, Args, reading(Os, Dest), W, D, Out, A) :-
     ;   (   Dest = pp(_, _) -> pp_point(W, D, Dest, L) ; arg_loc(Args, L) ),
         (   Held == A -> Out = goals([placeAt(L)]) ; Out = goals([fetchFromTo(A, L)]) )
     ).
+
+%   The parts a noun phrase of a command names: all of a plural or
+%   quantified one ("all the red parts", "them"), else the one part.
+np_names(W, D, NP, Ns) :-
+    denote(W, D, NP, Ref),
+    (   Ref = set(Ns0)
+    ->  (   Ns0 == [] -> np_description(NP, T), refuse('I don''t see any ~w.', [T]) ; Ns = Ns0 )
+    ;   part(W, D, NP, N), Ns = [N]
+    ).
+
+%!  plural_put(+Task, +Names, +Dest, +W, +D, -Out) is det.
+%
+%   "put all the cubes on the table", "put them next to part3": each part
+%   gets its own free spot, chosen in turn against the world the ones
+%   before it leave; the rehearsal then checks the whole request.  One
+%   part on another, or several at one point, cannot be: refused.
+plural_put(fetch, _, _, _, _, _) :- !,
+    refuse('The gripper holds one part at a time: say which one to pick up first.').
+plural_put(_, Ns, Dest, W, D, Out) :-
+    names_text(Ns, ' and ', NT),
+    (   Dest = pp(P, nps([DNP|_])), memberchk(P, [on, to, at, in, with]), np_kind(DNP, table)
+    ->  exclude([N]>>part_support(W, N, on_table), Ns, Ns1),
+        (   Ns1 == [] -> refuse('~w are already on the table.', [NT]) ; true ),
+        spots_in_turn(W, on, table, Ns1, Ls),
+        spots_text(Ls, ST), format(atom(T), "I will put ~w on the table.", [ST])
+    ;   Dest = pp(P, nps([DNP|_])), place_relation(P)
+    ->  part(W, D, DNP, B),
+        exclude(==(B), Ns, Ns1),
+        (   Ns1 == [] -> refuse('I cannot put ~w ~w itself.', [B, P]) ; true ),
+        spots_in_turn(W, P, B, Ns1, Ls),
+        rel_word(P, RW), spots_text(Ls, ST), format(atom(T), "I will put ~w, ~w ~w.", [ST, RW, B])
+    ;   Dest = pp(P, nps([DNP|_])), memberchk(P, [on, to, onto, at, in])
+    ->  part(W, D, DNP, B),
+        refuse('Only one part fits on ~w: say which of ~w goes on it, and which on that one.', [B, NT])
+    ;   Dest == none
+    ->  refuse('Where shall I put ~w?', [NT])
+    ;   refuse('One place holds one part: say where ~w should each go.', [NT])
+    ),
+    findall(fetchFromTo(N, L), member(N-L, Ls), Gs),
+    Out = seq([answer(T), goals(Gs)]).
+
+spots_in_turn(_, _, _, [], []).
+spots_in_turn(W0, Rel, B, [N|Ns], [N-L|Ls]) :-
+    (   place_spot(W0, Rel, N, B, spot_reachable, L)
+    ->  world_update_object(W0, N, [obj(M,_,O,F,As), obj(M,L,O,F,As)]>>true, W1),
+        ( world_held(W1, N) -> world_set_held(W1, nothing, W2) ; W2 = W1 ),
+        spots_in_turn(W2, Rel, B, Ns, Ls)
+    ;   B == (table)
+    ->  refuse('I can find no free place on the table that I can reach for ~w.', [N])
+    ;   rel_word(Rel, RW),
+        refuse('I can find no free place ~w ~w that I can reach for ~w.', [RW, B, N])
+    ).
+
+spots_text(Ls, T) :-
+    maplist([N-L, X]>>format(atom(X), "~w at ~w", [N, L]), Ls, Xs),
+    names_text(Xs, ' and ', T).
 
 %   "put part1 next to part3", "put it on the table": a free spot the
 %   arm can reach (relations.pl's place_spot/6), said before it is done.
@@ -978,19 +1084,22 @@ answer_question(Q, QNP, Subj, Preds, _, W, D, answer(T), Focus) :-
     ->  refuse('What about it?')
     ;   ( QNP == none -> Subj0 = Subj ; Subj0 = [QNP] ),
         ( Subj0 = [SNP|_] -> true ; SNP = none ),
+        %   "which parts are cubes?": the phrase after the copula is a
+        %   predicate too
+        ( QNP \== none, Subj = [PNP|_] -> true ; PNP = none ),
         world_objects(W, All),
         include([N]>>( ( SNP == none -> true ; np_matches(W, SNP, N, 0) ),
+                       ( PNP == none -> true ; np_matches(W, PNP, N, 0) ),
                        preds_hold(W, D, Preds, N) ), All, Ns),
         names_text(Ns, ' and ', NT),
-        length(Ns, Count),
         (   Q == how
-        ->  ( Count =:= 0 -> T = 'None.' ; format(atom(T), "~d: ~w.", [Count, NT]) ), Focus = keep
+        ->  count_text(Ns, T), set_focus(Ns, Focus)
         ;   Ns == [] -> T = 'Nothing.', Focus = keep
         ;   Q == what, Ns = [One], member(pp(P, O), Preds)
         ->  rel_word(P, RW), pp_target_text(O, TT),
             format(atom(T), "~w is ~w ~w.", [One, RW, TT]), Focus = One
         ;   format(atom(T), "~w.", [NT]),
-            ( Ns = [One] -> Focus = One ; Focus = keep )
+            set_focus(Ns, Focus)
         )
     ).
 answer_question(what, _, [NP|_], _, _, W, D, answer(T), Focus) :- !,
@@ -1005,14 +1114,21 @@ answer_question(is, _, Subj, Preds, true, W, D, answer(T), Focus) :- !,
     include([N]>>( np_matches(W, NP, N, 0), preds_hold(W, D, Preds, N) ), All, Ns),
     (   Ns == [] -> T = 'No.', Focus = keep
     ;   names_text(Ns, ' and ', NT), format(atom(T), "Yes: ~w.", [NT]),
-        ( Ns = [One] -> Focus = One ; Focus = keep )
+        set_focus(Ns, Focus)
     ).
 answer_question(is, _, Subj, Preds, _, W, D, answer(T), Focus) :- !,
     (   Subj = [NP|_] -> true ; refuse('Is what?') ),
     (   member(pred(As), Preds), memberchk(kind-there, As)
     ->  denote(W, D, NP, Ref), ( Ref = one(_) ; Ref = set([_|_]) -> T = 'Yes.' ; T = 'No.' ), Focus = keep
+    ;   denote(W, D, NP, set(Ns))
+    ->  quantified_answer(W, D, NP, Ns, Preds, T, Focus)
     ;   part(W, D, NP, N), Focus = N,
         (   preds_hold(W, D, Preds, N) -> T = 'Yes.'
+        ;   member(not(P), Preds), \+ pred_holds(W, D, not(P), N)
+        ->  ( P = pred(As), member(K-V, As), memberchk(K, [colour, size, shape])
+            ->  format(atom(T), "No, ~w is ~w.", [N, V])
+            ;   T = 'No.'
+            )
         ;   member(pp(P, nps([TNP|_])), Preds), comparison(P, M, _),
             \+ pred_holds(W, D, pp(P, nps([TNP])), N)
         ->  part(W, D, TNP, B), measure(W, M, N, VN), measure(W, M, B, VB),
@@ -1033,6 +1149,48 @@ answer_question(_, _, _, _, _, _, _, _, _) :-
 
 preds_hold(W, D, Preds, N) :- forall(member(P, Preds), pred_holds(W, D, P, N)).
 
+%   "are all the cubes on the table?", "is at least one of them red?",
+%   "is no part on part3?": the noun phrase's quantifier over its set (a
+%   plural without one means all of them).
+quantified_answer(W, D, NP, Ns, Preds, T, Focus) :-
+    ( quantified(NP, Q) -> true ; Q = all ),
+    partition([N]>>preds_hold(W, D, Preds, N), Ns, Yes, No),
+    (   Q == all
+    ->  (   Ns == [] -> T = 'There are none.', Focus = keep
+        ;   No == [] -> T = 'Yes.', set_focus(Ns, Focus)
+        ;   names_text(No, ' and ', NT), ( No = [_] -> V = is ; V = are ),
+            format(atom(T), "No: ~w ~w not.", [NT, V]), set_focus(No, Focus)
+        )
+    ;   Q == some
+    ->  (   Yes == [] -> T = 'No.', Focus = keep
+        ;   names_text(Yes, ' and ', YT), format(atom(T), "Yes: ~w.", [YT]), set_focus(Yes, Focus)
+        )
+    ;   (   Yes == [] -> T = 'Yes.', Focus = keep     % none
+        ;   names_text(Yes, ' and ', YT), ( Yes = [_] -> V = is ; V = are ),
+            format(atom(T), "No: ~w ~w.", [YT, V]), set_focus(Yes, Focus)
+        )
+    ).
+
+%   What "it" and "them" refer to after an answer naming Ns.
+set_focus([], keep) :- !.
+set_focus([N], N) :- !.
+set_focus(Ns, set(Ns)).
+
+%   "Three of them: part1, part2 and part3."
+count_text([], 'None.') :- !.
+count_text([N], T) :- !, format(atom(T), "One: ~w.", [N]).
+count_text(Ns, T) :-
+    length(Ns, K), number_text(K, KT0), upcase_first(KT0, KT),
+    names_text(Ns, ' and ', NT),
+    format(atom(T), "~w of them: ~w.", [KT, NT]).
+
+number_text(K, T) :-
+    (   nth1(K, [one, two, three, four, five, six, seven, eight, nine, ten, eleven, twelve], T0)
+    ->  T = T0
+    ;   format(atom(T), "~d", [K])
+    ).
+
+pred_holds(W, D, not(P), N) :- !, \+ pred_holds(W, D, P, N).
 pred_holds(W, _, pred(As), N) :- !,
     forall(( member(K-V, As), memberchk(K, [colour, size, shape]) ), attr_value(W, N, K, V)).
 pred_holds(W, _, pp(_, loc(L)), N) :- !, at_point(W, N, L).

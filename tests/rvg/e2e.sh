@@ -43,7 +43,7 @@ check "pick up and put it" "$tmp.want" "$tmp.out"
 # 4. Attributes live in the planner's world: insert, ask, remove, count.
 "$RVG" --quiet -c "insert a blue cube called part4 at 3 3 0" -c "what colour is part4?" \
   -c "which parts are blue?" -c "remove part2" -c "how many parts are there?" -c "is part4 on the table?" > "$tmp.out" 2>&1
-printf '%s\n' "part4 is blue." "part3 and part4." "3: part1, part3 and part4." "Yes." > "$tmp.want"
+printf '%s\n' "part4 is blue." "part3 and part4." "Three of them: part1, part3 and part4." "Yes." > "$tmp.want"
 check "insert/attributes/remove" "$tmp.want" "$tmp.out"
 # 5. Put the red block on the green one, then what is on it.
 "$RVG" --quiet -c "put the red block on the green one" -c "what is on part2?" -c "is part1 on part2?" > "$tmp.out" 2>&1

@@ -41,7 +41,7 @@ out=$("$RVG" --quiet -c "pick up part1 and part2" 2>&1 | lines); rc=$?
 same "pick up two" "The gripper holds one part at a time: say which one to pick up first." "$out"
 "$RVG" --quiet -c "pick up part1 and part2" >/dev/null 2>&1; same "pick up two: status" 1 "$?"
 out=$("$RVG" --quiet --goals -c "remove part1 and part2" -c "how many parts are there?" 2>&1 | lines)
-same "remove two" "goal: remove(part1) | goal: remove(part2) | answer: 1: part3." "$out"
+same "remove two" "goal: remove(part1) | goal: remove(part2) | answer: One: part3." "$out"
 
 # -- no silent cap: ten clauses run ten goals
 s="rotate the gripper 5 degrees"
@@ -75,19 +75,19 @@ same "rotation: the planner agrees" "planner_agrees" "$out"
   done; done
   echo "arm([5,0,5], [-90,0,3]). holding(nothing)."; } > "$WORK/big.pl"
 out=$("$RVG" --world "$WORK/big.pl" --quiet -c "how many parts are there?" 2>&1 | cut -d: -f1)
-same "65 parts" "65" "$out"
+same "65 parts" "65 of them" "$out"
 out=$("$RVG" --world "$WORK/big.pl" --quiet -c "where is p65?" 2>&1)
 same "65 parts: the last one" "p65 is at [10,-1,0], on the table." "$out"
 out=$("$RVG" --quiet --goals -c "move part1 to 3.1234567 4.000000001 0" -c "where is part1?" 2>&1 | lines)
 same "precision" "goal: fetchFromTo(part1,[3.1234567,4.000000001,0]) | answer: part1 is at [3.1234567,4.000000001,0], on the table." "$out"
 mkdir -p "$WORK/it's here"; cp "$W/six_parts.pl" "$WORK/it's here/w'1.pl"
 out=$("$RVG" --world "$WORK/it's here/w'1.pl" --quiet -c "how many cubes are there?" 2>&1 | cut -d: -f1)
-same "a world path with apostrophes" "5" "$out"
+same "a world path with apostrophes" "Five of them" "$out"
 
 # -- a quoted name is a name, never code
 out=$("$RVG" --quiet -c "insert a cube called \"a);shell('touch pwned');x=(y\" at 3 3 0" \
       -c "how many parts are there?" 2>&1 | lines)
-same "quoted name" "4: part1, part2, part3 and a);shell('touch pwned');x=(y." "$out"
+same "quoted name" "Four of them: part1, part2, part3 and a);shell('touch pwned');x=(y." "$out"
 [ ! -e pwned ] && [ ! -e touchpwned ] && ok || bad "quoted name ran code"
 
 # -- a quoted name keeps its spaces and case, in every sentence
