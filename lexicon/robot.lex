@@ -80,6 +80,23 @@ e do          cat NOT
 e not         cat NOT ATTACH_Q NOTP
 e dont        cat NOT
 e please      cat POLITE
+% indirect requests are commands; "can you" asks whether one could be done
+e could_you   cat POLITE
+e would_you   cat POLITE
+e will_you    cat POLITE
+e can_you_please cat POLITE
+e kindly      cat POLITE
+e can_you     cat CAN
+e are_you_able_to cat CAN
+% the courtesies (Pragma answers them)
+e thank_you   cat SOCIAL attr social thanks
+e thanks      cat SOCIAL attr social thanks
+e thank_you_very_much cat SOCIAL attr social thanks
+e hello       cat SOCIAL attr social hello
+e hi          cat SOCIAL attr social hello
+e good_morning cat SOCIAL attr social hello
+e good_afternoon cat SOCIAL attr social hello
+e good_evening cat SOCIAL attr social hello
 % ---- particles
 e up          cat ATTACH_OBJ PRT attr prt up
 e down        cat ATTACH_OBJ PRT attr prt down
@@ -194,7 +211,10 @@ e me          cat NP PRON attr pron me
 % ---- prepositions
 e on          cat #PREP attr prep on
 e onto        cat #PREP attr prep on
-e on_top_of   cat #PREP attr prep on
+e on_top_of   cat #PREP attr prep on_top_of
+% anywhere up the pile (on, or on something that is on ...)
+e above       cat #PREP attr prep above
+e over        cat #PREP attr prep above
 e upon        cat #PREP attr prep on
 e at          cat #PREP attr prep at
 e to          cat #PREP attr prep to

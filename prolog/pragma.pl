@@ -61,6 +61,7 @@
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(library(occurs), [sub_term/2]).
 :- use_module(library(error)).
 :- use_module(library(readutil)).
 :- use_module(world).
@@ -217,7 +218,12 @@ frame_items_(q, Ws, _, true, [q(QW)|Is]) :- !,
     exclude([w(_,_,_,P,_)]>>memberchk(P, ['COP', 'ATTACH_Q']), Rest, NPWs),
     (   member(w(_,_,_,'NOUN',_), NPWs) -> Is = [qnp(NPWs)] ; Is = [] ).
 frame_items_(np, Ws, Q, Q, Is) :- !, prt_items(Ws, Ps), Is = [np(Ws)|Ps].
-frame_items_(pp, [W|_], Q, Q, [prep(P)]) :- !, ( word_attr(W, prep, P) -> true ; P = at ).
+frame_items_(pp, [W|_], Q, Q, [prep(P)]) :- !,
+    ( word_attr(W, prep, P0) -> true ; P0 = at ),
+    %   a command's "on top of" is "on"; a question's may mean "above"
+    ( P0 == on_top_of, Q == false -> P = on ; P = P0 ).
+frame_items_(can, _, Q, Q, [can]) :- !.
+frame_items_(social, [W|_], Q, Q, [social(K)]) :- !, ( word_attr(W, social, K) -> true ; K = hello ).
 frame_items_(loc, [w(Tok,_,_,_,_)|_], Q, Q, Is) :- !,
     (   coordinate(Tok, L) -> Is = [loc(L)] ; Is = [] ).
 frame_items_(num, [W|_], Q, Q, Is) :- !,
@@ -346,8 +352,12 @@ clause_form(Frames, Forms) :-
     %   "do not ..." negates the command; a "not" after a copula (in a
     %   question or a relative clause) negates the predicate after it.
     leading_negs(Items0, Items1, Neg),
-    (   memberchk(q(_), Items1)
+    (   memberchk(social(K), Items1)
+    ->  Forms = [social(K)]
+    ;   memberchk(q(_), Items1)
     ->  question_form(Items1, F), Forms = [F]
+    ;   selectchk(can, Items1, Items2)
+    ->  command_forms(Items2, Neg, Fs), Forms = [capability(Fs)]
     ;   command_forms(Items1, Neg, Forms)
     ).
 
@@ -449,7 +459,7 @@ rel_holds(W, P, A, B) :- memberchk(P, [at, in, with]), rel_holds(W, on, A, B).
 rel_holds(W, P, A, B) :- relation_word(P), relation_holds(W, P, A, B).
 
 %   Places and comparisons (relations.pl) that a preposition names.
-relation_word(P) :- ( place_relation(P) -> true ; comparison(P, _, _) -> true ).
+relation_word(P) :- ( place_relation(P) -> true ; pile_relation(P) -> true ; comparison(P, _, _) -> true ).
 
 at_point(W, N, P) :- world_object(W, N, L, _, _), same_point(L, P).
 
@@ -490,7 +500,7 @@ np_candidates(W, NP, Depth, Ns) :-
 %   no_it, create(Name), none(Text), which(Text, Names), not_rel(...).
 denote(W, d(It, Chosen), NP, Ref) :-
     (   np_prop(NP, pron(it))
-    ->  ( It \== none, world_object(W, It, _, _, _) -> Ref = one(It) ; Ref = no_it )
+    ->  ( it_name(It, N), world_object(W, N, _, _, _) -> Ref = one(N) ; Ref = no_it )
     ;   np_prop(NP, pron(them))
     ->  (   It = set(Ns0), include([N]>>world_object(W, N, _, _, _), Ns0, Ns), Ns \== []
         ->  Ref = set(Ns)
@@ -516,7 +526,7 @@ denote(W, d(It, Chosen), NP, Ref) :-
 compared(W, It, NP, Ns0, Ns) :-
     (   np_prop(NP, cmp(Rel))
     ->  world_held(W, H),
-        (   It \== none, world_object(W, It, _, _, _) -> Ref = It
+        (   it_name(It, N), world_object(W, N, _, _, _) -> Ref = N
         ;   H \== nothing -> Ref = H
         ;   relation_text(Rel, RT), atomic_list_concat([Cmp|_], ' ', RT),
             upcase_first(Cmp, C), refuse('~w than what? Say, for example, "a part ~w part1".', [C, RT])
@@ -617,7 +627,32 @@ interpret(Clause, W, D0, D, Outcome) :-
     ->  once(interpret_forms(Forms, W, D0, D1, Outcome1))
     ;   D1 = D0, Outcome1 = error('I don''t understand.')
     ),
-    D = D1, Outcome = Outcome1.
+    D = D1,
+    assumption_notice(Clause, D0, Outcome1, Outcome).
+
+%   "put part1 on part3. pick it up": "it" is part1 by the rule (the
+%   focus), but part3 was named too, so the answer says what was assumed
+%   -- unless the clause itself names the other part ("... and glue it to
+%   part3").
+assumption_notice(Clause, d(guess(N, Others), _), Out0, Out) :-
+    \+ Out0 = error(_), \+ Out0 = ask(_),
+    member(frame(_, Ws), Clause), member(w(_, _, _, 'PRON', As), Ws), memberchk(pron-it, As), !,
+    outcome_parts(Out0, Named),
+    subtract(Others, Named, Rest),
+    (   Rest == [] -> Out = Out0
+    ;   format(atom(T), "By \"it\" I assume you mean ~w.", [N]),
+        Out = seq([answer(T), Out0])
+    ).
+assumption_notice(_, _, Out, Out).
+
+%   The parts a clause's goals name (every atom argument: part names).
+outcome_parts(goals(Gs), Ps) :- !,
+    findall(P, ( member(G, Gs), compound(G), arg(_, G, P), atom(P) ), Ps).
+outcome_parts(seq(Os), Ps) :- !, foldl([O, P0, P1]>>( outcome_parts(O, Q), append(P0, Q, P1) ), Os, [], Ps).
+outcome_parts(_, []).
+
+%   What "it" names in the discourse (none, a part, or a part guessed).
+it_name(It, N) :- ( It = guess(N0, _) -> N = N0 ; atom(It), It \== none -> N = It ).
 
 interpret_forms([F], W, D0, D, Out) :- !,
     form_outcome(F, W, D0, Out0, Focus),
@@ -640,15 +675,72 @@ focus_discourse(Out, Focus, d(It0, C), d(It, C)) :-
     (   Out = ask(_) -> It = It0
     ;   Out = error(_) -> It = It0
     ;   Focus == keep -> It = It0
+    ;   atom(Focus), outcome_parts(Out, Ps), exclude(==(Focus), Ps, Others0),
+        sort(Others0, Others), Others \== []
+    ->  It = guess(Focus, Others)
     ;   It = Focus
     ).
 
+form_outcome(social(K), _, _, answer(T), keep) :- !, social_answer(K, T).
+form_outcome(capability(Fs), W, D0, Out, Focus) :- !,
+    interpret_forms(Fs, W, D0, d(Focus, _), Out0),
+    (   Out0 = goals(Gs) -> capability_answer(Gs, W, T), Out = answer(T)
+    ;   Out0 = seq(Outs), last(Outs, goals(Gs)) -> capability_answer(Gs, W, T), Out = answer(T)
+    ;   Out0 = error(E) -> format(atom(T), "No. ~w", [E]), Out = answer(T)
+    ;   Out = Out0                         % a question back first
+    ).
+form_outcome(question(Q, QNP, S, Ps, E), W, D, Out, Focus) :-
+    on_top_of_reading(question(Q, QNP, S, Ps, E), W, D, Out0), !,
+    Out = Out0, Focus = keep.
 form_outcome(question(Q, QNP, S, Ps, E), W, D, Out, Focus) :- !,
     catch(answer_question(Q, QNP, S, Ps, E, W, D, Out, Focus), stop(Out0),
           ( Out = Out0, Focus = keep )).
 form_outcome(command(T, V, Prts, Neg, Args), W, D, Out, Focus) :-
     catch(command(T, V, Prts, Neg, Args, W, D, Out, Focus), stop(Out0),
           ( Out = Out0, Focus = keep )).
+
+social_answer(thanks, 'You''re welcome.').
+social_answer(hello, 'Hello. What shall I do?').
+
+%   "can you pick up part3?": the goals rehearsed against W (no arm, no
+%   report), yes or no with the planner's reason; nothing is done.
+capability_answer(Gs, W, T) :-
+    current_world(W0),
+    setup_call_cleanup(
+        set_world(W),
+        catch(( rehearse_goals(Gs, 1, yes, _) -> Ok = true ; Ok = false ), refused(_), Ok = false),
+        set_world(W0)),
+    (   Ok == true
+    ->  T = 'Yes, I can.'
+    ;   ( planner:last_failure(R) -> reason_text(R, RT) ; RT = 'it could not be done' ),
+        (   Gs = [G] -> goal_english(G, E), format(atom(T), "No, I cannot ~w: ~w.", [E, RT])
+        ;   format(atom(T), "No, I cannot do that: ~w.", [RT])
+        )
+    ).
+
+%   "how many things are on top of part3?": directly on, or anywhere up
+%   its pile?  When the two readings answer differently and the user has
+%   not chosen, the question back asks (numbered); otherwise the
+%   question is answered with the reading chosen, or either.
+on_top_of_reading(Form, W, D, Out) :-
+    (   sub_term(pp(on_top_of, Obj), Form) -> true ; sub_term(rel(on_top_of, Obj), Form) ), !,
+    D = d(_, Chosen),
+    (   memberchk(reading(on_top_of, R), Chosen)
+    ->  replace_prep(on_top_of, R, Form, F1), form_outcome(F1, W, D, Out, _)
+    ;   Obj = nps([NP|_]), np_is_part(NP), np_candidates(W, NP, 0, Bs),
+        world_objects(W, All),
+        member(B, Bs), member(X, All), rel_holds(W, above, X, B), \+ rel_holds(W, on, X, B)
+    ->  pp_target_text(Obj, TT),            % some part is above one, not on it
+        format(atom(Ph), "on top of ~w", [TT]),
+        Out = ask(reading(on_top_of, Ph))
+    ;   replace_prep(on_top_of, on, Form, F1), form_outcome(F1, W, D, Out, _)
+    ).
+
+replace_prep(P0, P, T0, T) :-
+    (   T0 == P0 -> T = P
+    ;   compound(T0) -> T0 =.. [F|As0], maplist(replace_prep(P0, P), As0, As), T =.. [F|As]
+    ;   T = T0
+    ).
 
 %   Problems stop interpretation: the outcome is the problem.
 stop(Out) :- throw(stop(Out)).
@@ -1235,6 +1327,7 @@ relation_text(behind, behind).
 relation_text(in_front_of, 'in front of').
 relation_text(next_to, 'next to').
 relation_text(near, near).
+relation_text(above, above).
 relation_text(P, T) :-
     comparison(P, _, _), atomic_list_concat(Ws, '_', P), atomic_list_concat(Ws, ' ', T).
 
@@ -1487,6 +1580,13 @@ question_back(which(T, Ns), W, Res) :-
         which_answer(Ns, W, 3, Res)
     ;   Res = stop('')
     ).
+question_back(reading(P, Ph), _, Res) :-
+    format("I'm not sure what you mean by \"on top of\" in the phrase \"~w\". Do you mean:~n", [Ph]),
+    (   option(answers, true)
+    ->  format("  1. directly on the surface   2. anywhere on top of   (a number, or \"never mind\")~n"),
+        reading_answer(P, 3, Res)
+    ;   Res = stop('')
+    ).
 question_back(create(N), _, Res) :-
     format("There is no ~w in the world. Shall I create it?~n", [N]),
     (   option(answers, true)
@@ -1508,6 +1608,21 @@ which_answer(Ns, W, Tries, Res) :-
         ->  names_text(Ns, ' or ', NT),
             format("Please say ~w, a number from the list, or \"never mind\".~n", [NT]),
             T1 is Tries - 1, which_answer(Ns, W, T1, Res)
+        ;   Res = stop('That is not one of them, so I did nothing.')
+        )
+    ).
+
+reading_answer(P, Tries, Res) :-
+    read_answer_line("which? ", Line),
+    (   Line == end_of_file
+    ->  Res = stop('No answer was given, so I did nothing.')
+    ;   answer_words(Line, Ws),
+        (   never_mind(Ws) -> Res = stop('All right, I did nothing.')
+        ;   ( Ws = ['1'] ; memberchk(directly, Ws) ) -> Res = chose(reading(P, on))
+        ;   ( Ws = ['2'] ; memberchk(anywhere, Ws) ) -> Res = chose(reading(P, above))
+        ;   Tries > 1
+        ->  format("Please say 1 or 2, or \"never mind\".~n"),
+            T1 is Tries - 1, reading_answer(P, T1, Res)
         ;   Res = stop('That is not one of them, so I did nothing.')
         )
     ).

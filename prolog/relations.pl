@@ -9,6 +9,7 @@
     Places are in the robot's frame, as seen by the robot: x points
     forward from the base, y to the robot's left.  So
 
+        A above B        A is up B's pile: on B, or on a part on B ...
         A left_of B      A's footprint lies wholly on B's +y side
         A right_of B     ... on B's -y side
         A behind B       ... on B's far side (+x, away from the robot)
@@ -28,6 +29,7 @@
 
 :- module(relations,
           [ place_relation/1,             % ?Rel
+            pile_relation/1,              % ?Rel
             comparison/3,                 % ?Rel, ?Measure, ?Order
             measure/4,                    % +W, +Measure, +Name, -Value
             relation_holds/4,             % +W, +Rel, +A, +B
@@ -48,6 +50,12 @@ place_relation(behind).
 place_relation(in_front_of).
 place_relation(next_to).
 place_relation(near).
+
+%!  pile_relation(?Rel) is nondet.
+%
+%   above: A is somewhere up B's pile (on B, or on a part that is on B
+%   ...); the planner's on/2 is the direct case.
+pile_relation(above).
 
 %!  comparison(?Rel, ?Measure, ?Order) is nondet.
 %
@@ -83,6 +91,8 @@ relation_holds(W, Rel, A, B) :-
     (   comparison(Rel, M, Ord)
     ->  measure(W, M, A, VA), measure(W, M, B, VB),
         compare_measure(Ord, VA, VB)
+    ;   pile_relation(Rel)
+    ->  \+ world_held(W, A), stacked(W, A, B)
     ;   place_relation(Rel)
     ->  \+ world_held(W, A), \+ world_held(W, B),
         world_object_box(W, A, BA), world_object_box(W, B, BB),

@@ -110,6 +110,16 @@ same "create: 3 3 0" "goal: insert(part9,[3,3,0],[1.5,1.5,1.5]) | goal: set_attr
 same "create: at 3 3 0" "goal: insert(part9,[3,3,0],[1.5,1.5,1.5])" \
   "$(q "pick up part9" "at 3 3 0" | sed 's/.*create? at 3 3 0 | //; s/ | goal: set_attr.*//')"
 same "create: no" "create? no | All right, I did nothing." "$(q "pick up part9" "no" | sed 's/.*\(create? \)/\1/')"
+# -- "on top of" in a question: directly on, or anywhere up the pile?  Asked
+#    only when the two readings answer differently, then remembered
+same "on top of: asked, 2" "which? 2 | answer: Two of them: part1 and part2. | answer: part1 and part2." \
+  "$(q "put part1 on part3" "put part2 on part1" "how many parts are on top of part3?" 2 "what is on top of part3?" | sed 's/.*\(which? \)/\1/')"
+same "on top of: asked, 1" "which? 1 | answer: One: part1." \
+  "$(q "put part1 on part3" "put part2 on part1" "how many parts are on top of part3?" 1 | sed 's/.*\(which? \)/\1/')"
+same "on top of: the question" "I'm not sure what you mean by \"on top of\" in the phrase \"on top of part3\". Do you mean:" \
+  "$(q "put part1 on part3" "put part2 on part1" "how many parts are on top of part3?" 2 | sed 's/^goal: putOn(part1,part3) | goal: putOn(part2,part1) | //; s/ |   1\..*//')"
+same "on top of: one reading" "answer: part1 is on part3." "$(q "put part1 on part3" "what is on top of part3?" | sed 's/^goal: putOn(part1,part3) | //')"
+
 same "create: end of input" "create? (no answer) | No answer was given, so I did nothing." "$(q "pick up part9" | sed 's/.*\(create? \)/\1/')"
 # the planner's own question, asked before anything moves
 out=$(printf '%s\n' "pick up part3" "n" "where is part2?" | "$RVG" --world "$W/appendix_f.pl" --quiet 2>&1 | lines)
