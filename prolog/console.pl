@@ -111,3 +111,4 @@ help_line('Also: initialize / initialize(File) - restart with the built-in or a 
 help_line('      insert(Name, [X,Y,Z], [L,W,H]); loc(Obj, Loc, Ori); feat(Obj, Feat);').
 help_line('      saveMoves(File); robotPort(Path); autoAnswer(yes/no/ask);').
 help_line('      safePlacement(yes/no); exitsys - leave.').
+help_line('      world(svg(File)) - write a picture of the cell (top and side view, SVG) to File.').

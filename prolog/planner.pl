@@ -45,6 +45,7 @@
             grip/0,
             unGrip/0,
             world/0,
+            world/1,                      % +svg(File)
             remove/1,                     % +Object
             insert/1,                     % +Object
             insert/3,                     % +Object, +[X,Y,Z], +[L,W,H]
@@ -82,6 +83,7 @@
 :- use_module(ask).
 :- use_module(render).
 :- use_module(worldfile).
+:- use_module(svg).
 
 :- dynamic
     current_world_/1,       % the world term
@@ -1052,6 +1054,88 @@ unGrip :- user_task(unGrip, ( unGrip_ )).
 
 world :-
     cw(W), console_print_world(W).
+
+%!  world(+svg(File)) is semidet.
+%
+%   Writes the picture of the cell (svg.pl: a top and a side view, the
+%   arm drawn) to File, and says where.  Not a task: the world does not
+%   change.  File is replaced whole (a temporary file beside it, then a
+%   rename), and only when it is a regular file or is not there yet; a
+%   directory, a device, FIFO or socket, a missing directory or one that
+%   cannot be written is refused with one "Task failed:" line.  A symlink
+%   is written through: its target is replaced, the link stays.
+world(What) :-
+    setting_command(world_(What)).
+
+world_(svg(File0)) :- !,
+    picture_ok_(File0, Target),
+    cell_svg(Text),
+    write_replacing(Target, Text),
+    format("The picture of the cell is in ~w.~n", [Target]).
+world_(What) :-
+    fail_task("~q is not a picture of the world: say world(svg(File))", [What]).
+
+%!  picture_check(+File) is semidet.
+%
+%   The checks of world(svg(File)) without writing: Pragma's rehearsal
+%   refuses a request whose picture could not be written.
+picture_check(File) :-
+    setting_command(picture_ok_(File, _)).
+
+picture_ok_(File0, Target) :-
+    (   string(File0) -> atom_string(File, File0) ; File = File0 ),
+    (   atom(File), File \== '' -> true
+    ;   fail_task("~q is not a file name: say world(svg(File))", [File0])
+    ),
+    absolute_file_name(File, Abs),
+    (   catch(read_link(Abs, _, Real), _, fail) -> Target = Real ; Target = Abs ),
+    (   picture_problem(Target, Why)
+    ->  fail_task("cannot write the picture to ~w: ~w", [File, Why])
+    ;   true
+    ).
+
+picture_problem(File, Why) :-
+    file_directory_name(File, Dir),
+    (   exists_directory(File)
+    ->  Why = 'it is a directory'
+    ;   exists_file(File)
+    ->  (   \+ access_file(File, write) -> Why = 'permission denied'
+        ;   \+ access_file(Dir, write) -> format(atom(Why), "permission denied in ~w", [Dir])
+        )
+    ;   catch(size_file(File, _), _, fail)
+    ->  Why = 'it is not a regular file (a device, FIFO or socket)'
+    ;   \+ exists_directory(Dir)
+    ->  format(atom(Why), "there is no directory ~w", [Dir])
+    ;   \+ access_file(Dir, write)
+    ->  format(atom(Why), "permission denied in ~w", [Dir])
+    ).
+
+%   Text into File, whole or not at all: a temporary file in the same
+%   directory, then rename/2 over File.
+write_replacing(File, Text) :-
+    current_prolog_flag(pid, Pid),
+    format(atom(Tmp), "~w.~w.tmp", [File, Pid]),
+    catch(setup_call_cleanup(open(Tmp, write, S, [encoding(utf8)]),
+                             write(S, Text),
+                             close(S)),
+          E, true),
+    (   var(E)
+    ->  catch(rename_file(Tmp, File), E2, true)
+    ;   E2 = E
+    ),
+    (   var(E2)
+    ->  true
+    ;   catch(delete_file(Tmp), _, true),
+        message_to_text_(E2, M),
+        fail_task("cannot write the picture to ~w: ~w", [File, M])
+    ).
+
+message_to_text_(E, T) :-
+    (   E = error(Formal, _), Formal = existence_error(_, _) -> T = 'no such file or directory'
+    ;   E = error(_, context(_, Msg)), atom(Msg) -> T = Msg
+    ;   E = error(_, context(_, Msg)), string(Msg) -> atom_string(T, Msg)
+    ;   format(atom(T), "~q", [E])
+    ).
 
 remove(O) :-
     user_task(remove(O),
