@@ -6,7 +6,8 @@
 %                        phrase must match the phrase's vector so far
 %   attr KEY VALUE       what the word means to Pragma (task, colour ...)
 %   morph noun|verb      the entry is a stem: parts, stacked, holding ...
-%   class number|coord|name   token classes: 90, [8,0,0], part4
+%   class number|coord|name|file   token classes: 90, [8,0,0], part4,
+%                        cell.svg (a file name: a '/' or an extension)
 semantic_features red green blue yellow white black small medium large cube block thing arm gripper table
 macros_cat
   #A      ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q
@@ -58,6 +59,10 @@ e record      cat VERB morph verb attr task save
 e log         cat VERB morph verb attr task save
 e trace       cat VERB morph verb attr task trace
 e show        cat VERB morph verb attr task show
+e draw        cat VERB morph verb attr task draw
+e sketch      cat VERB morph verb attr task draw
+e export      cat VERB morph verb attr task draw
+e write       cat VERB morph verb attr task draw
 e display     cat VERB morph verb attr task show
 e list        cat VERB morph verb attr task show
 e describe    cat VERB morph verb attr task show
@@ -116,6 +121,12 @@ e grip        cat #NOUN sem -red..arm +gripper -table attr kind gripper
 e robot       cat #NOUN morph noun sem -red..thing +arm -gripper -table attr kind arm
 e table       cat #NOUN morph noun sem -red..gripper +table attr kind table
 e world       cat #NOUN attr kind world
+e cell        cat #NOUN attr kind world
+e scene       cat #NOUN attr kind world
+e picture     cat #NOUN morph noun attr kind picture
+e drawing     cat #NOUN morph noun attr kind picture
+e image       cat #NOUN morph noun attr kind picture
+e diagram     cat #NOUN morph noun attr kind picture
 e move        cat #NOUN morph noun attr kind moves
 e motion      cat #NOUN morph noun attr kind moves
 e speed       cat #NOUN attr kind speed
@@ -263,10 +274,12 @@ e as_large_as      cat #PREP attr prep as_big_as
 e as_tall_as       cat #PREP attr prep as_tall_as
 e as_high_as       cat #PREP attr prep as_tall_as
 e as_wide_as       cat #PREP attr prep as_wide_as
+e as          cat #PREP attr prep as
 % ---- numbers, coordinates, names, units
 class number  cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q NUMBER
 class coord   cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q COORD
 class name    cat NP NAME
+class file    cat NP NAME attr kind file
 % number words: attr value is what Pragma reads
 e two         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 2
 e three       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 3

@@ -279,11 +279,18 @@ np_props([], _, [], []).
 np_props([w(Tok, Stem, Suf, P, As)|Ws], Called, Props, Text) :-
     (   P == 'CALLED'
     ->  np_props(Ws, true, Props, Text)
+    ;   P == 'NAME', memberchk(kind-file, As)
+    ->  Props = [file(Tok), kind(file)|Ps], Text = [Tok|Ts],
+        np_props(Ws, false, Ps, Ts)
     ;   P == 'NAME'
     ->  unquote(Tok, Name),
+        (   Name \== Tok
+        ->  Props = [file(Name)|Props1]     % a quoted name can name a file
+        ;   Props = Props1
+        ),
         (   Called == true
-        ->  Props = [called(Name)|Ps], Text = Ts
-        ;   Props = [name(Name)|Ps], Text = [Name|Ts]
+        ->  Props1 = [called(Name)|Ps], Text = Ts
+        ;   Props1 = [name(Name)|Ps], Text = [Name|Ts]
         ),
         np_props(Ws, false, Ps, Ts)
     ;   memberchk(P, ['DET', 'ADJ', 'NOUN', 'PRON'])
@@ -775,6 +782,13 @@ command(help, _, _, _, Args, _, _, goals([english_help(Topic)]), keep) :- !,
     ;   Topic = english
     ).
 command(initialize, _, _, _, _, _, _, goals([reset_world]), none) :- !.
+command(T, _, _, false, Args, _, _, Out, keep) :-
+    memberchk(T, [show, draw, save]),
+    pps(Args, PPs), member(pp(P, nps([NP|_])), PPs), memberchk(P, [in, to, as]),
+    np_prop(NP, file(F)), !,
+    picture_goal(T, Args, F, Out).
+command(draw, _, _, _, _, _, _, _, _) :- !,
+    refuse('Where shall I draw it? Say, for example, "draw the world in cell.svg".').
 command(show, _, _, _, Args, W, D, Out, Focus) :- !,
     (   \+ first_object(Args, _) -> Out = goals([show_world]), Focus = keep
     ;   first_object(Args, NP),
@@ -898,6 +912,18 @@ command(_, V, _, _, _, _, _, _, _) :-
     ( V == '' -> refuse('I don''t know how to do that.') ; refuse('I don''t know how to ~w.', [V]) ).
 
 memberchk_kind(NP, Ks) :- np_kind(NP, K), memberchk(K, Ks).
+
+%   "draw the world in cell.svg", "save a picture of the cell in cell.svg",
+%   "show the world as a picture in cell.svg": the file name is an atom in
+%   the goal, never code.  "save the moves in moves.mic" names MOVES.MIC.
+picture_goal(T, Args, F, Out) :-
+    (   \+ first_object(Args, _) -> K = world
+    ;   first_object(Args, NP), np_kind(NP, K0), K = K0
+    ),
+    (   memberchk(K, [world, picture]) -> Out = goals([world(svg(F))])
+    ;   K == moves, T == save -> Out = goals([saveMoves(F)])
+    ;   refuse('I can only draw the whole cell: say, for example, "draw the world in cell.svg".')
+    ).
 
 parts(W, D, NPs, Ns) :-
     foldl([NP, Ns0, Ns1]>>( denote(W, D, NP, Ref),
@@ -1392,6 +1418,7 @@ english_help_line('  insert a small red cube called part4 at 3 3 0         remov
 english_help_line('  where is part1?   what is on part3?   which cubes are on the table?').
 english_help_line('  how many parts are red?   is part2 on part1?   what is the gripper holding?').
 english_help_line('  show the world    reset the world    save the moves    trace the moves').
+english_help_line('  draw the world in cell.svg        (a picture of the cell: top and side view)').
 english_help_line('  connect the robot    set the speed to 5    quit').
 english_help_line('Several commands may go in one line ("and", ", then", or separate sentences);').
 english_help_line('the whole line is checked first, and nothing moves unless all of it can be done.').
@@ -1450,6 +1477,8 @@ goal_english(rotateGripper(D), T) :- !, num_text(D, DT), format(atom(T), "rotate
 goal_english(grip, 'close the gripper') :- !.
 goal_english(unGrip, 'open the gripper') :- !.
 goal_english(depart, 'raise the arm') :- !.
+goal_english(world(svg(F)), T) :- !, format(atom(T), "draw the world in ~w", [F]).
+goal_english(saveMoves(F), T) :- atom(F), \+ memberchk(F, [yes, no]), !, format(atom(T), "save the moves in ~w", [F]).
 goal_english(G, T) :- goal_line(G, T).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
@@ -1693,8 +1722,20 @@ rehearse_each(Gs, K) :-
 %   Only the world changes in rehearsal: settings, files and the robot
 %   link are left alone (their goals cannot fail on the world).
 rehearse_goal(G) :- pragma_goal(G), !, ( G == reset_world -> with_output_to(string(_), reset_world(W)), set_world(W) ; true ).
+rehearse_goal(world(svg(F))) :- !, with_output_to(string(_), planner:picture_check(F)).
+rehearse_goal(saveMoves(F)) :- atom(F), \+ memberchk(F, [yes, no]), !, moves_file_check(F).
 rehearse_goal(G) :- no_rehearsal(G), !.
 rehearse_goal(G) :- with_output_to(string(_), planner:G).
+
+%   Writing a file is not a world change, but a file that cannot be
+%   written refuses the request before anything moves.
+moves_file_check(F) :-
+    (   miclog:miclog_problem(F, Why)
+    ->  format(atom(R), "cannot save moves to ~w: ~w", [F, Why]),
+        retractall(planner:last_failure_(_)), assertz(planner:last_failure_(R)),
+        fail
+    ;   true
+    ).
 
 no_rehearsal(G) :- functor(G, F, _),
     memberchk(F, [saveMoves, traceMoves, connected, robotPort, speed, help, world,
@@ -1788,11 +1829,11 @@ perform_goals([G|Gs], D0, D) :-
         fail
     ).
 
-counts_as_action(G) :- \+ pragma_goal(G), \+ G = world.
+counts_as_action(G) :- \+ pragma_goal(G), \+ G = world, \+ G = world(_).
 
 run_goal(G) :- pragma_goal(G), !, run_pragma_goal(G).
 run_goal(G) :-
-    (   option(quiet, true), \+ memberchk(G, [world, help])
+    (   option(quiet, true), \+ memberchk(G, [world, help]), \+ G = world(_)
     ->  with_output_to(string(_), planner:G)
     ;   planner:G
     ).

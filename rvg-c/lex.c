@@ -189,7 +189,8 @@ static int parse_entry(loader *L)
     if (rvg_scan_is(s, "number")) e->cls = RVG_CLASS_NUMBER;
     else if (rvg_scan_is(s, "coord")) e->cls = RVG_CLASS_COORD;
     else if (rvg_scan_is(s, "name")) e->cls = RVG_CLASS_NAME;
-    else return free(lead), rvg_scan_error(s, "Expected number, coord or name but found %s", rvg_scan_what(s));
+    else if (rvg_scan_is(s, "file")) e->cls = RVG_CLASS_FILE;
+    else return free(lead), rvg_scan_error(s, "Expected number, coord, name or file but found %s", rvg_scan_what(s));
   } else if (s->kind == RVG_TOK_PUNCT) {
     if (s->text[0] == '%' || (unsigned char)s->text[0] < 33 || (unsigned char)s->text[0] > 126)
       return free(lead), rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
@@ -385,6 +386,20 @@ static int is_name_word(const char *w)
   return digit;
 }
 
+/* A file name as the robot tokenizer makes it (parse.c): no spaces, a
+** '/' or a '.', and a letter or digit. */
+static int is_file_word(const char *w)
+{
+  int sep = 0, alnum = 0;
+  if (w[0] == '\'' || w[0] == '"') return 0;
+  for (const char *p = w; *p; p++) {
+    if (*p == '/' || *p == '.') sep = 1;
+    else if (isalnum((unsigned char)*p)) alnum = 1;
+    else if (!strchr("_~+-", *p)) return 0;
+  }
+  return sep && alnum;
+}
+
 /* Try stem = word minus cut chars plus add, for flag m. */
 static int try_stem(const rvg_lexicon *x, const char *w, size_t cut,
                     const char *add, int m, const char *suffix, rvg_lookup *out)
@@ -429,7 +444,8 @@ int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
     if (n > 4 && word[n - 3] == word[n - 4] && try_stem(x, word, 3, "", V, "ed", out)) return out->n;
   }
   int cls = word[0] == '[' ? RVG_CLASS_COORD : is_number(word) ? RVG_CLASS_NUMBER
-          : is_name_word(word) ? RVG_CLASS_NAME : RVG_CLASS_NONE;
+          : is_name_word(word) ? RVG_CLASS_NAME : is_file_word(word) ? RVG_CLASS_FILE
+          : RVG_CLASS_NONE;
   if (cls != RVG_CLASS_NONE)
     for (int i = 0; i < x->n && out->n < 16; i++)
       if (x->e[i].cls == cls) out->idx[out->n++] = i;
@@ -470,7 +486,7 @@ void rvg_lex_print(const rvg_lexicon *x, FILE *f)
   fprintf(f, "entries\n");                /* macros are written expanded */
   for (int i = 0; i < x->n; i++) {
     const rvg_entry *e = &x->e[i];
-    static const char *cls[] = { "", "number", "coord", "name" };
+    static const char *cls[] = { "", "number", "coord", "name", "file" };
     rvg_scan_put_lead(f, e->lead);
     if (e->cls) fprintf(f, "class %s cat", cls[e->cls]);
     else fprintf(f, "e %s cat", e->spelling);

@@ -12,7 +12,8 @@ enum rvg_class {                     /* token classes (extension) */
   RVG_CLASS_NONE,                    /* an ordinary spelled entry */
   RVG_CLASS_NUMBER,                  /* any number: 90, -5, 3.75 */
   RVG_CLASS_COORD,                   /* [8,0,0], (8, 0, 0), 8 0 0 */
-  RVG_CLASS_NAME                     /* an unknown name with a digit: part4 */
+  RVG_CLASS_NAME,                    /* an unknown name with a digit: part4 */
+  RVG_CLASS_FILE                     /* a file name: cell.svg, /tmp/x.svg */
 };
 
 enum {                               /* morphology flags (extension) */

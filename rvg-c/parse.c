@@ -102,6 +102,40 @@ static int is_num_tok(const char *w)
   return *p == '\0';
 }
 
+/* The length of a file name starting at c (the robot tokenizer's file
+** token: cell.svg, out/cell.svg, /tmp/cell.svg, ../x.svg), or 0.  A run
+** of letters, digits and _ . / ~ + - is a file name when it has a '/'
+** or ends in an extension: a '.' after a letter, digit or '_', then a
+** letter and letters or digits, that is not itself a word of the lexicon
+** ("part3.then" is two sentences run together).  Dots that end the run
+** are the sentence's. */
+static size_t file_len(const rvg_lexicon *x, const char *c)
+{
+  size_t n = 0, dot = 0;
+  int slash = 0, alnum = 0;
+  if (!(isalpha((unsigned char)*c) || strchr("_/.~", *c))) return 0;
+  while (c[n] && (isalnum((unsigned char)c[n]) || strchr("_./~+-", c[n]))) n++;
+  while (n && c[n - 1] == '.') n--;
+  for (size_t i = 0; i < n; i++) {
+    if (c[i] == '/') slash = 1, dot = 0;
+    else if (c[i] == '.') dot = i > 0 && (isalnum((unsigned char)c[i - 1]) || c[i - 1] == '_') ? i + 1 : 0;
+    else if (isalnum((unsigned char)c[i])) alnum = 1;
+  }
+  if (!alnum) return 0;
+  if (slash) return n;
+  if (!dot || dot >= n || !isalpha((unsigned char)c[dot])) return 0;
+  for (size_t i = dot; i < n; i++)
+    if (!isalnum((unsigned char)c[i])) return 0;
+  char ext[64];
+  rvg_lookup lk;
+  size_t k = n - dot;
+  if (k >= sizeof ext) return n;
+  for (size_t i = 0; i < k; i++) ext[i] = (char)tolower((unsigned char)c[dot + i]);
+  ext[k] = '\0';
+  if (rvg_lex_lookup(x, ext, &lk) && x->e[lk.idx[0]].cls == RVG_CLASS_NONE) return 0;
+  return n;
+}
+
 int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
 {
   memset(s, 0, sizeof *s);
@@ -141,7 +175,12 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
       unsigned char ch = (unsigned char)*c;
       if (isspace(ch)) { c++; continue; }
       char *w = out;
-      if (isdigit(ch) || ((ch == '-' || ch == '+') && isdigit((unsigned char)c[1]))) {
+      size_t fl = file_len(x, c);
+      if (fl) {                       /* a file name exactly as typed */
+        memcpy(out, c, fl);
+        out += fl;
+        c += fl;
+      } else if (isdigit(ch) || ((ch == '-' || ch == '+') && isdigit((unsigned char)c[1]))) {
         *out++ = (char)*c++;
         while (isdigit((unsigned char)*c) || (*c == '.' && isdigit((unsigned char)c[1]))) *out++ = *c++;
       } else if (isalpha(ch) || ch == '_') {
