@@ -1075,23 +1075,37 @@ world_(svg(File0)) :- !,
 world_(What) :-
     fail_task("~q is not a picture of the world: say world(svg(File))", [What]).
 
-%!  picture_check(+File) is semidet.
+%!  picture_refusal(+File, -Why) is semidet.
 %
-%   The checks of world(svg(File)) without writing: Pragma's rehearsal
-%   refuses a request whose picture could not be written.
-picture_check(File) :-
-    setting_command(picture_ok_(File, _)).
+%   world(svg(File)) would be refused, because of Why (a file name that is
+%   not one, or what is wrong with the path), found without writing:
+%   Pragma's rehearsal refuses a request whose picture could not be
+%   written before anything moves.
+picture_refusal(File, Why) :-
+    picture_target(File, _, Problem),
+    (   Problem = name(T) -> format(atom(Why), "~q is not a file name", [T])
+    ;   Problem = file(Why)
+    ).
 
 picture_ok_(File0, Target) :-
+    picture_target(File0, Target, Problem),
+    (   Problem == none
+    ->  true
+    ;   Problem = name(_)
+    ->  fail_task("~q is not a file name: say world(svg(File))", [File0])
+    ;   Problem = file(Why),
+        fail_task("cannot write the picture to ~w: ~w", [File0, Why])
+    ).
+
+%   Target is the file a picture named File0 replaces (a symlink's
+%   target); Problem is none, name(File0) or file(Why).
+picture_target(File0, Target, Problem) :-
     (   string(File0) -> atom_string(File, File0) ; File = File0 ),
-    (   atom(File), File \== '' -> true
-    ;   fail_task("~q is not a file name: say world(svg(File))", [File0])
-    ),
-    absolute_file_name(File, Abs),
-    (   catch(read_link(Abs, _, Real), _, fail) -> Target = Real ; Target = Abs ),
-    (   picture_problem(Target, Why)
-    ->  fail_task("cannot write the picture to ~w: ~w", [File, Why])
-    ;   true
+    (   \+ ( atom(File), File \== '' )
+    ->  Target = File0, Problem = name(File0)
+    ;   absolute_file_name(File, Abs),
+        (   catch(read_link(Abs, _, Real), _, fail) -> Target = Real ; Target = Abs ),
+        (   picture_problem(Target, Why) -> Problem = file(Why) ; Problem = none )
     ).
 
 picture_problem(File, Why) :-

@@ -1722,20 +1722,18 @@ rehearse_each(Gs, K) :-
 %   Only the world changes in rehearsal: settings, files and the robot
 %   link are left alone (their goals cannot fail on the world).
 rehearse_goal(G) :- pragma_goal(G), !, ( G == reset_world -> with_output_to(string(_), reset_world(W)), set_world(W) ; true ).
-rehearse_goal(world(svg(F))) :- !, with_output_to(string(_), planner:picture_check(F)).
-rehearse_goal(saveMoves(F)) :- atom(F), \+ memberchk(F, [yes, no]), !, moves_file_check(F).
+rehearse_goal(world(svg(F))) :- !,
+    (   planner:picture_refusal(F, Why) -> refusal_reason(Why), fail ; true ).
+rehearse_goal(saveMoves(F)) :- atom(F), \+ memberchk(F, [yes, no]), !,
+    (   miclog:miclog_problem(F, Why) -> refusal_reason(Why), fail ; true ).
 rehearse_goal(G) :- no_rehearsal(G), !.
 rehearse_goal(G) :- with_output_to(string(_), planner:G).
 
 %   Writing a file is not a world change, but a file that cannot be
-%   written refuses the request before anything moves.
-moves_file_check(F) :-
-    (   miclog:miclog_problem(F, Why)
-    ->  format(atom(R), "cannot save moves to ~w: ~w", [F, Why]),
-        retractall(planner:last_failure_(_)), assertz(planner:last_failure_(R)),
-        fail
-    ;   true
-    ).
+%   written refuses the request before anything moves; Why is what the
+%   refusal says.
+refusal_reason(Why) :-
+    retractall(planner:last_failure_(_)), assertz(planner:last_failure_(Why)).
 
 no_rehearsal(G) :- functor(G, F, _),
     memberchk(F, [saveMoves, traceMoves, connected, robotPort, speed, help, world,

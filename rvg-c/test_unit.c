@@ -279,6 +279,36 @@ static void morphology(void **st)
   assert_int_equal(rvg_lex_lookup(RX, "reds", &lk), 0);   /* adjectives take no -s */
 }
 
+/* File names are one token, as typed (case kept): a '/' or an extension
+** that is not a word; the sentence's own dots are not part of them. */
+static void file_names(void **st)
+{
+  (void)st;
+  struct { const char *line; int n; int at; const char *word; } c[] = {
+    { "Draw the world in Cell.SVG", 6, 4, "Cell.SVG" },
+    { "draw the world in cell.svg.", 6, 4, "cell.svg" },
+    { "draw the world in /tmp/out/my-cell_2.svg", 6, 4, "/tmp/out/my-cell_2.svg" },
+    { "draw the world in ../x.svg...", 8, 4, "../x.svg" },
+    { "draw the world in pics/", 6, 4, "pics/" },
+    { "put part1 on part3.then put part2 on part1", 11, 3, "part3" },
+    { "move the arm to 3.5 0 0", 6, 4, "[3.5,0,0]" },
+  };
+  for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+    rvg_sentence s;
+    rvg_lookup lk;
+    assert_int_equal(rvg_sentence_split(&s, RX, c[i].line), 0);
+    assert_int_equal(s.n, c[i].n);
+    assert_string_equal(s.word[c[i].at], c[i].word);
+    if (i < 5) {
+      assert_true(rvg_lex_lookup(RX, s.word[c[i].at], &lk) > 0);
+      assert_int_equal(RX->e[lk.idx[0]].cls, RVG_CLASS_FILE);
+    }
+    rvg_sentence_free(&s);
+  }
+  rvg_lookup lk;
+  assert_int_equal(rvg_lex_lookup(RX, "...", &lk), 0);   /* dots alone name no file */
+}
+
 static void coordinates(void **st)
 {
   (void)st;
@@ -353,6 +383,7 @@ int main(void)
   const struct CMUnitTest robot[] = {
     cmocka_unit_test(morphology),
     cmocka_unit_test(coordinates),
+    cmocka_unit_test(file_names),
     cmocka_unit_test(semantics_reject),
     cmocka_unit_test(suggestions),
   };

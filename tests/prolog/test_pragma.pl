@@ -28,6 +28,16 @@ input_term(two_on_one,
     input("put part1 and part2 on part3",[t(put,put,[task-put]),t(part1,part1,[]),t(and,and,[conj-and]),t(part2,part2,[]),t(on,on,[prep-on]),t(part3,part3,[]),t('.','.',[])],parse([frame(act,[w(put,put,'','VERB',[task-put])]),frame(np,[w(part1,part1,'','NAME',[])]),frame(conj,[w(and,and,'','ANDNP',[conj-and])]),frame(np,[w(part2,part2,'','NAME',[])]),frame(pp,[w(on,on,'','PREP',[prep-on])]),frame(np,[w(part3,part3,'','NAME',[])]),frame(end,[w('.','.','','CLOSE',[])])]))).
 input_term(gapping,
     input("put part1 on part2 and part5 on part6",[t(put,put,[task-put]),t(part1,part1,[]),t(on,on,[prep-on]),t(part2,part2,[]),t(and,and,[conj-and]),t(part5,part5,[]),t(on,on,[prep-on]),t(part6,part6,[]),t('.','.',[])],parse([frame(act,[w(put,put,'','VERB',[task-put])]),frame(np,[w(part1,part1,'','NAME',[])]),frame(pp,[w(on,on,'','PREP',[prep-on])]),frame(np,[w(part2,part2,'','NAME',[])]),frame(conj,[w(and,and,'','ANDNP',[conj-and])]),frame(np,[w(part5,part5,'','NAME',[])]),frame(pp,[w(on,on,'','PREP',[prep-on])]),frame(np,[w(part6,part6,'','NAME',[])]),frame(end,[w('.','.','','CLOSE',[])])]))).
+input_term(draw_file,
+    input("draw the world in Cell.svg",[t(draw,draw,[task-draw]),t(the,the,[det-the]),t(world,world,[kind-world]),t(in,in,[prep-in]),t('Cell.svg','Cell.svg',[kind-file]),t('.','.',[])],parse([frame(act,[w(draw,draw,'','VERB',[task-draw])]),frame(np,[w(the,the,'','DET',[det-the]),w(world,world,'','NOUN',[kind-world])]),frame(pp,[w(in,in,'','PREP',[prep-in])]),frame(np,[w('Cell.svg','Cell.svg','','NAME',[kind-file])]),frame(end,[w('.','.','','CLOSE',[])])]))).
+input_term(picture_quoted,
+    input("save a picture of the cell in 'my cell.svg'",[t(save,save,[task-save]),t(a,a,[det-a]),t(picture,picture,[kind-picture]),t(of,of,[prep-of]),t(the,the,[det-the]),t(cell,cell,[kind-world]),t(in,in,[prep-in]),t('\'my cell.svg\'','my cell.svg',[]),t('.','.',[])],parse([frame(act,[w(save,save,'','VERB',[task-save])]),frame(np,[w(a,a,'','DET',[det-a]),w(picture,picture,'','NOUN',[kind-picture])]),frame(pp,[w(of,of,'','PREP',[prep-of])]),frame(np,[w(the,the,'','DET',[det-the]),w(cell,cell,'','NOUN',[kind-world])]),frame(pp,[w(in,in,'','PREP',[prep-in])]),frame(np,[w('\'my cell.svg\'','\'my cell.svg\'','','NAME',[])]),frame(end,[w('.','.','','CLOSE',[])])]))).
+input_term(put_in_file,
+    input("put part1 in cell.svg",[t(put,put,[task-put]),t(part1,part1,[]),t(in,in,[prep-in]),t('cell.svg','cell.svg',[kind-file]),t('.','.',[])],parse([frame(act,[w(put,put,'','VERB',[task-put])]),frame(np,[w(part1,part1,'','NAME',[])]),frame(pp,[w(in,in,'','PREP',[prep-in])]),frame(np,[w('cell.svg','cell.svg','','NAME',[kind-file])]),frame(end,[w('.','.','','CLOSE',[])])]))).
+input_term(moves_file,
+    input("save the moves in moves.mic",[t(save,save,[task-save]),t(the,the,[det-the]),t(moves,move,[task-move]),t(in,in,[prep-in]),t('moves.mic','moves.mic',[kind-file]),t('.','.',[])],parse([frame(act,[w(save,save,'','VERB',[task-save])]),frame(np,[w(the,the,'','DET',[det-the]),w(moves,move,s,'NOUN',[kind-moves])]),frame(pp,[w(in,in,'','PREP',[prep-in])]),frame(np,[w('moves.mic','moves.mic','','NAME',[kind-file])]),frame(end,[w('.','.','','CLOSE',[])])]))).
+input_term(draw_part,
+    input("draw part1 in x.svg",[t(draw,draw,[task-draw]),t(part1,part1,[]),t(in,in,[prep-in]),t('x.svg','x.svg',[kind-file]),t('.','.',[])],parse([frame(act,[w(draw,draw,'','VERB',[task-draw])]),frame(np,[w(part1,part1,'','NAME',[])]),frame(pp,[w(in,in,'','PREP',[prep-in])]),frame(np,[w('x.svg','x.svg','','NAME',[kind-file])]),frame(end,[w('.','.','','CLOSE',[])])]))).
 
 frames(Name, Frames) :- input_term(Name, input(_, _, parse(Frames))).
 
@@ -94,6 +104,23 @@ test(gapping) :-
     foldl([N, Wa, Wb]>>world_add_object(Wa, obj(N, [0,0,0], [-90,0,1], [1,1,1], []), Wb),
           [part5, part6], W0, W),
     outcome(gapping, W, goals([putOn(part1, part2), putOn(part5, part6)])).
+%   Pictures (issue 10): the file name is an atom in the goal, as typed.
+test(draw_the_world_in_a_file) :-
+    world_initial(W), outcome(draw_file, W, Out),
+    assertion(Out == goals([world(svg('Cell.svg'))])),
+    goal_line(world(svg('Cell.svg')), T), assertion(T == 'world(svg(\'Cell.svg\'))').
+test(a_picture_of_the_cell_in_a_quoted_file_name) :-
+    world_initial(W), outcome(picture_quoted, W, Out),
+    assertion(Out == goals([world(svg('my cell.svg'))])).
+test(a_file_is_not_a_part) :-
+    world_initial(W), outcome(put_in_file, W, Out),
+    assertion(Out == error('I can only do that with a part, not the file.')).
+test(save_the_moves_in_a_file) :-
+    world_initial(W), outcome(moves_file, W, Out),
+    assertion(Out == goals([saveMoves('moves.mic')])).
+test(only_the_whole_cell_is_drawn) :-
+    world_initial(W), outcome(draw_part, W, error(T)),
+    assertion(sub_atom(T, 0, _, _, 'I can only draw the whole cell')).
 test(goal_line) :-
     goal_line(fetchFromTo(part1, [6.1234567, 0, 0]), T1), T1 == 'fetchFromTo(part1,[6.1234567,0,0])',
     goal_line(putOn(part1, part2), T2), T2 == 'putOn(part1,part2)'.

@@ -13,7 +13,8 @@ grep -v '^#' "$DIR/corpus.tsv" | grep -v '^$' > "$tmp.tsv"
 set --
 while IFS='	' read -r s want; do set -- "$@" -c "$s"; done < "$tmp.tsv"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/rvg-corpus-work.XXXXXX")
-( cd "$WORK" && "$RVG" --strategy "$STRAT" --reset --quiet --goals --echo "$@" ) > "$tmp.out" 2>&1  # MOVES.MIC lands in WORK
+( cd "$WORK" && "$RVG" --strategy "$STRAT" --reset --quiet --goals --echo "$@" ) 2>&1 \
+  | sed "s#$WORK/#WORK/#g" > "$tmp.out"  # MOVES.MIC and pictures land in WORK, said as WORK/
 awk -v tsv="$tmp.tsv" '
   function flush() { if (n) { got[n] = cur } }
   BEGIN { FS = "\t"; while ((getline line < tsv) > 0) { split(line, f, "\t"); m++; sent[m] = f[1]; want[m] = f[2] } }

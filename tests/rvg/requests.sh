@@ -139,6 +139,30 @@ same "show the world" "part3: a large blue block, 4 x 2 x 1 in, at [8,0,0], on t
 out=$("$RVG" --world "$W/appendix_f.pl" --quiet -c "remove part2" -c "reset the world" -c "where is part2?" 2>&1 | lines)
 same "reset to the --world file" "The world is back as it was at the start. | part2 is at [3,3,2], on part3." "$out"
 
+# -- pictures of the cell (issue 10): written where asked, said where,
+#    parsed back; a file that cannot be written refuses the whole request
+svg_box() {  # svg_box FILE PART: the part's data-box in the top view
+  swipl -q -g "use_module(library(sgml)),use_module(library(xpath))" -g "load_xml('$1',D,[]),xpath_chk(D,//g(@id=top)//g(@'data-name'='$2'),G),xpath_chk(G,/self(@'data-box'),B),write(B),nl" -t halt 2>&1
+}
+out=$("$RVG" --quiet -c "put part1 on part3 and draw the world in after.svg" -c "show the world as a picture in before.svg" 2>&1 | lines)
+same "picture: said where" "The picture of the cell is in $WORK/after.svg. | The picture of the cell is in $WORK/before.svg." "$out"
+same "picture: part1 drawn on part3" "7.5 8.5 -0.5 0.5 1 2" "$(svg_box after.svg part1)"
+same "picture: part3 drawn where it is" "6 10 -1 1 0 1" "$(svg_box after.svg part3)"
+same "picture: the arm drawn" "7" "$(grep -c 'class="link" data-link="\(column\|upper_arm\|forearm\|hand\|palm\|finger1\|finger2\)"' after.svg | awk '{print $1/2}')"
+mkdir sub; mkfifo pipe.svg
+out=$("$RVG" --quiet -c "put part1 on part3 and draw the world in ./sub" -c "where is part1?" 2>&1 | lines)
+same "picture: a directory refuses the whole request" "Part 2 of your request (draw the world in ./sub) cannot be done: it is a directory. Nothing was done. | part1 is at [5,5,0], on the table." "$out"
+"$RVG" --quiet -c "draw the world in pipe.svg" >/dev/null 2>&1; same "picture refused: status" 1 "$?"
+out=$("$RVG" --quiet -c "save a picture of the cell in pipe.svg" 2>&1)
+same "picture: a FIFO is refused" "I cannot draw the world in pipe.svg: it is not a regular file (a device, FIFO or socket). Nothing was done." "$out"
+[ -p pipe.svg ] && [ -d sub ] && ok || bad "picture: the FIFO or the directory was replaced"
+out=$("$RVG" --quiet -c "draw the world in \"x');shell('touch pwned').svg\"" 2>&1)
+same "picture: a quoted file name is a name" "The picture of the cell is in $WORK/x');shell('touch pwned').svg." "$out"
+[ -s "x');shell('touch pwned').svg" ] && [ ! -e pwned ] && ok || bad "picture: the quoted file name ran code or was not written"
+same "picture: no temporary file left" "" "$(ls | grep '\.tmp$')"
+out=$("$RVG" --quiet -c "save the moves in my.mic" -c "move the arm to 6 0 3" 2>&1 | lines)
+same "save the moves in a file" "move ( 6.00, 0.00, 3.00, -90.00, 0.00, 0.00 )" "$(grep '^move' my.mic | tail -1)"
+
 # -- garbled English never breaks Pragma: 300 lines of corpus words in a
 #    random order (seeded), on a pipe; every line gets an answer or a
 #    refusal, never an internal error, and the shell reaches the end
