@@ -7,8 +7,8 @@
 
     The frame is the planner's (docs/web.md): inches, x forward from the
     base axis, y to the robot's left, z up from the table top.  Both views
-    put x to the right at the same scale, ?SCALE user units (px) to the
-    inch, with a grid line every inch and a number every two:
+    put x to the right at the same scale, svg_scale/1 user units (px) to
+    the inch, with a grid line every inch and a number every two:
 
       top view   looking down on the table: x to the right, y (the robot's
                  left) up the page;
@@ -19,10 +19,12 @@
     length and width): the footprint in the top view, the profile in the
     side view, filled with its colour attribute (an SVG colour name when
     the attribute is one, grey otherwise) and labelled with its name.  The
-    clear and collide stack spots are marked; the arm is drawn from its
-    links: the base, the column to the shoulder, the upper arm, the
-    forearm, the hand and the two fingers; the part the gripper holds is
-    drawn where the world has it, at the fingers, and labelled as held.
+    clear and collide stack spots (the planner's clear_stack/1 and
+    collide_stack/1: planner.pl is loaded first) are marked; the arm is
+    drawn from its links: the base, the column to the shoulder, the upper
+    arm, the forearm, the hand and the two fingers; the part the gripper
+    holds is drawn where the world has it, at the fingers, and labelled as
+    held.  The time is linear in the parts (2,000 parts: about 0.3 s).
 
     For tests and for the web page, the drawing says where things are:
     the root carries data-scale (px per inch); each view (g.view, id top
@@ -123,9 +125,9 @@ extents(W, Links, ext(X0, X1, Y0, Y1, Z0, Z1)) :-
     Y0 is floor(YA) - 1, Y1 is ceiling(YB) + 1,
     Z0 is floor(ZA) - 1, Z1 is ceiling(ZB) + 1.
 
-drawn_point(W, _, P) :-
-    world_object(W, N, _, _, _),
-    world_object_box(W, N, box(X0, X1, Y0, Y1, Z0, Z1)),
+drawn_point(w(Os, _, _), _, P) :-
+    member(O, Os),
+    object_box(O, box(X0, X1, Y0, Y1, Z0, Z1)),
     member(P, [[X0,Y0,Z0], [X1,Y1,Z1]]).
 drawn_point(_, _, [X,Y,0]) :- stack_spot(_, [X0,Y0,_]), member(D, [-1, 1]), X is X0 + D, Y is Y0 + D.
 drawn_point(_, links(B, S, E, Wr, T, F1, F2, _), P) :- member(P, [B, S, E, Wr, T, F1, F2]).
@@ -183,8 +185,8 @@ view(W, Links, V) -->
     frame(V, Title),
     grid(V),
     stacks(V),
-    { world_objects(W, Ns0), view_order(Kind, W, Ns0, Ns) },
-    parts(Ns, W, V),
+    { W = w(Os0, _, Held), view_order(Kind, Os0, Os) },
+    parts(Os, Held, V),
     arm(Links, V),
     [ '</g>\n' ].
 
@@ -193,12 +195,12 @@ view_title(side, 'Side view'-'from the robot''s right: x forward (to the right),
 
 %   Painter's order: the top view from the lowest part up, the side view
 %   from the farthest (largest y) part to the nearest.
-view_order(top, W, Ns0, Ns) :-
-    map_list_to_pairs([N, K]>>world_object_box(W, N, box(_,_,_,_,K,_)), Ns0, Ps),
-    keysort(Ps, Sorted), pairs_values(Sorted, Ns).
-view_order(side, W, Ns0, Ns) :-
-    map_list_to_pairs([N, K]>>( world_object_box(W, N, box(_,_,Y0,Y1,_,_)), K is -(Y0+Y1) ), Ns0, Ps),
-    keysort(Ps, Sorted), pairs_values(Sorted, Ns).
+view_order(top, Os0, Os) :-
+    map_list_to_pairs([O, K]>>object_box(O, box(_,_,_,_,K,_)), Os0, Ps),
+    keysort(Ps, Sorted), pairs_values(Sorted, Os).
+view_order(side, Os0, Os) :-
+    map_list_to_pairs([O, K]>>( object_box(O, box(_,_,Y0,Y1,_,_)), K is -(Y0+Y1) ), Os0, Ps),
+    keysort(Ps, Sorted), pairs_values(Sorted, Os).
 
 %   The view's border and title.
 frame(V, Title) -->
@@ -318,11 +320,11 @@ stack_marks([K-[X,Y,Z]|KPs], V) -->
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
 parts([], _, _) --> [].
-parts([N|Ns], W, V) --> part(N, W, V), parts(Ns, W, V).
+parts([O|Os], Held, V) --> part(O, Held, V), parts(Os, Held, V).
 
-part(N, W, V) -->
-    { world_object_box(W, N, Box), Box = box(X0, X1, Y0, Y1, Z0, Z1),
-      world_object(W, N, Loc, [_, Roll, _], [L, Wd, H]),
+part(Obj, HeldName, V) -->
+    { object_box(Obj, Box), Box = box(X0, X1, Y0, Y1, Z0, Z1),
+      Obj = obj(N, Loc, [_, Roll, _], [L, Wd, H], As),
       V = view(Kind, _, _, _, _),
       (   Kind == top -> page(V, [X0, Y1, 0], [PX, PY]), page(V, [X1, Y0, 0], [QX, QY])
       ;   page(V, [X0, 0, Z1], [PX, PY]), page(V, [X1, 0, Z0], [QX, QY])
@@ -330,9 +332,9 @@ part(N, W, V) -->
       Wp is QX - PX, Hp is QY - PY, CX is (PX + QX)/2, CY is (PY + QY)/2 + 4,
       maplist(n, [PX, PY, Wp, Hp, CX, CY], [A, B, C, D, E, F]),
       maplist(n, [X0, X1, Y0, Y1, Z0, Z1], BTs), atomic_list_concat(BTs, ' ', BoxT),
-      (   world_object_attrs(W, N, As), memberchk(colour-Col, As) -> true ; Col = none ),
+      (   memberchk(colour-Col, As) -> true ; Col = none ),
       fill(Col, Fill),
-      (   world_held(W, N) -> Cls = 'part held', Stroke = '#d00', Held = ' (held)' ; Cls = part, Stroke = '#222', Held = '' ),
+      (   HeldName == N -> Cls = 'part held', Stroke = '#d00', Held = ' (held)' ; Cls = part, Stroke = '#222', Held = '' ),
       list_text(Loc, LocT), maplist(num_text, [L, Wd, H, Roll], [LT, WT, HT, RT]),
       (   Col == none -> ColT = 'no colour' ; format(atom(ColT), "~w", [Col]) ),
       format(atom(Tip), "~w~w: ~w, ~w x ~w x ~w in, roll ~w, at ~w", [N, Held, ColT, LT, WT, HT, RT, LocT]),

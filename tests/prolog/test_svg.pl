@@ -207,6 +207,19 @@ test(the_views_cover_everything_drawn) :-
     assertion(close_to(RX, Ox + 29*S)), assertion(close_to(RY, Oy + 19*S)),
     assertion(RX >= FX), assertion(RX + 2*S =< FX + FW), assertion(RY + 2*S =< FY + FH).
 
+%   Linear in the parts: each part used to be looked up by name in every
+%   view (500 and 2,000 parts: 0.48 and 5.4 s, 11 times; now 0.09 and 0.38
+%   s, 4 times).  The bound allows 6 times and a busy machine.
+test(the_time_is_linear_in_the_parts) :-
+    temp_dir(D),
+    maplist([N, T]>>( format(atom(B), "grid~w.pl", [N]), directory_file_path(D, B, F),
+                      write_grid_world(F, N), capture(planner:initialize(F), _),
+                      planner:current_world(W),
+                      statistics(cputime, T0), world_svg(W, none, _), statistics(cputime, T1),
+                      T is T1 - T0 ),
+            [500, 2000], [TA, TB]),
+    assertion(TB =< 6*TA + 0.1).
+
 test(cell_svg_is_the_current_world, [nondet]) :-
     reset_planner,
     cell_svg(Text), dom(Text, DOM),
