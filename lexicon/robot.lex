@@ -18,8 +18,12 @@ macros_cat
   #AND    ANDNP ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q ANDCL
 entries
 % ---- verbs: attr task is what Interpret maps to a planner goal
-e stack       cat VERB morph verb attr task stack
-e pile        cat VERB morph verb attr task stack
+e stack       cat VERB #NOUN morph verb morph noun attr task stack attr kind stack
+e call        cat VERB attr task name
+e name        cat VERB attr task name
+e build       cat VERB attr task build
+e make        cat VERB attr task build
+e pile        cat VERB #NOUN morph verb morph noun attr task stack attr kind stack
 e assemble    cat VERB morph verb attr task assemble
 e put         cat VERB morph verb attr task put
 e place       cat VERB morph verb attr task put
@@ -81,7 +85,9 @@ e quit        cat VERB attr task quit
 e exit        cat VERB attr task quit
 e bye         cat VERB attr task quit
 e stop        cat VERB morph verb attr task stop
-e do          cat NOT
+e do          cat QCOP ATTACH_Q COP attr q is
+e do_not      cat NOT
+e did         cat QCOP ATTACH_Q COP attr q is
 e not         cat NOT ATTACH_Q NOTP
 e dont        cat NOT
 e please      cat POLITE
@@ -94,6 +100,8 @@ e kindly      cat POLITE
 e can_you     cat CAN
 e are_you_able_to cat CAN
 % the courtesies (Pragma answers them)
+e there_are   cat CLAIM attr claim yes
+e there_is    cat CLAIM attr claim yes
 e thank_you   cat SOCIAL attr social thanks
 e thanks      cat SOCIAL attr social thanks
 e thank_you_very_much cat SOCIAL attr social thanks
@@ -137,6 +145,8 @@ e size        cat #NOUN attr kind size
 e position    cat #NOUN attr kind place
 e location    cat #NOUN attr kind place
 e top         cat #NOUN attr kind top
+e word        cat #NOUN morph noun attr kind words
+e definition  cat #NOUN morph noun attr kind words
 e help        cat #NOUN attr kind help
 e prolog      cat #NOUN attr kind prolog
 % ---- adjectives: colour, size (semantic vectors exclude each other)
@@ -178,9 +188,9 @@ e many        cat ADJ attr q many
 e other       cat ADJ attr other yes
 e there       cat EXIST ATTACH_Q PADJ attr kind there
 % ---- determiners and pronouns
-e the         cat NP DET attr det the
-e a           cat NP DET attr det a
-e an          cat NP DET attr det a
+e the         cat DECL NP DET attr det the
+e a           cat DECL NP DET attr det a
+e an          cat DECL NP DET attr det a
 e any         cat NP DET attr det a
 e some        cat NP DET attr det a
 e this        cat NP DET attr det the
@@ -219,6 +229,11 @@ e the_one_you_hold         cat NP PRON attr pron held
 e the_part_you_are_holding cat NP PRON attr pron held
 e itself      cat NP PRON attr pron it
 e me          cat NP PRON attr pron me
+e i           cat DECL NP PRON attr pron me
+e mine        cat NP PRON attr pron mine
+% ownership: "I own part3", "do I own anything on part3?"
+e own         cat ATTACH_Q VING attr task own
+e owns        cat ATTACH_Q VING attr task own
 % ---- prepositions
 e on          cat #PREP attr prep on
 e onto        cat #PREP attr prep on
@@ -278,18 +293,22 @@ e as          cat #PREP attr prep as
 % ---- numbers, coordinates, names, units
 class number  cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q NUMBER
 class coord   cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q COORD
-class name    cat NP NAME
+class name    cat DECL ATTACH_OBJ OBJ2 NP NAME
+% a word no entry spells: a name ("call part3 superblock") or a noun being
+% defined ("a tower is a stack of three parts"); Pragma says "I don't know
+% the word" when it is neither (tokens carry the spelling suggestions)
+class new     cat DECL ATTACH_OBJ OBJ2 NP NAME NOUN attr new yes
 class file    cat NP NAME attr kind file
 % number words: attr value is what Pragma reads
-e two         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 2
-e three       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 3
-e four        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 4
-e five        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 5
-e six         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 6
-e seven       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 7
-e eight       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 8
-e nine        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 9
-e ten         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 10
+e two         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 2
+e three       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 3
+e four        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 4
+e five        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 5
+e six         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 6
+e seven       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 7
+e eight       cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 8
+e nine        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 9
+e ten         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NP DET NUMBER attr value 10
 e zero        cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 0
 e fifteen     cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 15
 e thirty      cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND NUMBER attr value 30

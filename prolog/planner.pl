@@ -47,6 +47,7 @@
             world/0,
             world/1,                      % +svg(File)
             remove/1,                     % +Object
+            rename/2,                     % +Object, +NewName
             insert/1,                     % +Object
             insert/3,                     % +Object, +[X,Y,Z], +[L,W,H]
             speed/1,                      % +0..15
@@ -1163,6 +1164,27 @@ remove(O) :-
                 (   world_held(W1, O) -> world_set_held(W1, nothing, W) ; W = W1 ),
                 set_world(W),
                 say("~w has been removed from the world.", [O]) )).
+
+%!  rename(+Object, +NewName) is semidet.
+%
+%   Object is called NewName from now on; its place, features and
+%   attributes stay ("call the biggest block superblock").  NewName must
+%   be a name a world file could use and not name another object.
+rename(O, New) :-
+    user_task(rename(O, New),
+              ( object_arg(O),
+                (   \+ atom(New) -> fail_task("~q is not a name", [New])
+                ;   world_name_problem(New, Why) -> fail_task("~w", [Why])
+                ;   New == O -> true
+                ;   cw(W), world_object(W, New, _, _, _)
+                ->  fail_task("there is already an object ~w in the world", [New])
+                ;   true
+                ),
+                cw(W0),
+                world_update_object(W0, O, [obj(_,L,Or,F,A), obj(New,L,Or,F,A)]>>true, W1),
+                (   world_held(W1, O) -> world_set_held(W1, New, W) ; W = W1 ),
+                set_world(W),
+                say("~w is now called ~w.", [O, New]) )).
 
 %!  insert(+Object) is semidet.
 %

@@ -54,6 +54,9 @@
             pragma_set_start_world/1,     % +World
             pragma_world/1,               % +File
             pragma_goal_text/2,           % +Text, -Status
+            pragma_words_file/1,          % -File
+            pragma_load_words/0,
+            pragma_word/2,                % ?Noun, ?Definition
             clauses/2,                    % +Frames, -Clauses
             interpret/5,                  % +Clause, +World, +D0, -D, -Outcome
             part_support/3,               % +World, +Name, -Support
@@ -78,7 +81,11 @@
     option_/2,              % goals, quiet, port
     discourse_/1,           % the discourse state between lines
     reader_/1,              % how a question reads its answer
-    start_world_/1.         % the world "reset the world" returns to
+    start_world_/1,         % the world "reset the world" returns to
+    word_def_/2,            % Noun, Definition: the nouns the user defined
+    alias_/2,               % Name, Part: a part's old name after a rename
+    words_loaded_/0,        % the words file was read
+    pragma_failed_/1.       % why the last of Pragma's own goals failed
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Options and state
@@ -232,6 +239,8 @@ frame_items_(conj, _, Q, Q, [conj]) :- !.
 frame_items_(rel, _, Q, Q, [rel]) :- !.
 frame_items_(endrel, _, Q, Q, [endrel]) :- !.
 frame_items_(neg, _, Q, Q, [neg]) :- !.
+frame_items_(decl, _, _, true, [decl]) :- !.
+frame_items_(claim, _, _, true, [claim]) :- !.
 frame_items_(there, _, Q, Q, [there]) :- !.
 frame_items_(pred, Ws, Q, Q, [pred(As)]) :- !,
     foldl([w(_,_,_,_,A), As0, As1]>>append(As0, A, As1), Ws, [], As).
@@ -271,7 +280,7 @@ coordinate(Tok, [X,Y,Z]) :-
 %   modifiers: rel(Prep, Target) with Target nps(NPs) or loc(P), or
 %   relpred(Attrs) ("that is red").
 np_words(Ws, np(Props, [])) :-
-    np_props(Ws, false, Props0, Text),
+    once(np_props(Ws, false, Props0, Text)),      % (append/2 on an open tail)
     atomic_list_concat(Text, ' ', T),
     Props = [text(T)|Props0].
 
@@ -302,12 +311,15 @@ np_props([w(Tok, Stem, Suf, P, As)|Ws], Called, Props, Text) :-
 
 word_props('PRON', _, _, As, [pron(P)|Ps], Ps) :- !,
     ( memberchk(pron-P0, As) -> P = P0 ; P = it ).
-word_props('DET', _, _, As, [det(D)|Ps], Ps) :- !,
-    ( memberchk(det-D0, As) -> D = D0 ; D = the ).
-word_props(Prod, _, Suf, As, Props, Ps) :-
+word_props('DET', _, _, As, [det(D)|Ps0], Ps) :- !,
+    ( memberchk(det-D0, As) -> D = D0 ; D = the ),
+    %   "three parts": a number word as a determiner counts
+    (   memberchk(value-V, As), atom_number(V, K) -> Ps0 = [count(K)|Ps] ; Ps0 = Ps ).
+word_props(Prod, Stem, Suf, As, Props, Ps) :-
     findall(Pr, ( member(K-V, As), attr_prop(K, V, Pr) ), Prs),
     (   Prod == 'NOUN', Suf == s -> Pl = [plural] ; Pl = [] ),
-    append([Prs, Pl, Ps], Props).
+    (   Prod == 'NOUN' -> Nn = [noun(Stem)] ; Nn = [] ),
+    append([Prs, Pl, Nn, Ps], Props).
 
 attr_prop(colour, V, colour(V)).
 attr_prop(size, V, size(V)).
@@ -316,6 +328,7 @@ attr_prop(kind, V, kind(V)).
 attr_prop(q, many, many).
 attr_prop(cmp, V, cmp(V)).
 attr_prop(pron, V, pron(V)).
+attr_prop(new, yes, new_word).
 attr_prop(sup, V, sup(M, Dir)) :- superlative_word(V, M, Dir).
 
 %   "the biggest": which measure, which end (relations.pl's measures).
@@ -361,6 +374,10 @@ clause_form(Frames, Forms) :-
     leading_negs(Items0, Items1, Neg),
     (   memberchk(social(K), Items1)
     ->  Forms = [social(K)]
+    ;   Items1 = [decl|Rest]
+    ->  phrase(nps(Subj), Rest, Rest1), Forms = [statement(Subj, Rest1)]
+    ;   Items1 = [claim|Rest]
+    ->  phrase(nps([CNP|_]), Rest, Rest1), phrase(preds(Ps), Rest1), Forms = [claim(CNP, Ps)]
     ;   memberchk(q(_), Items1)
     ->  question_form(Items1, F), Forms = [F]
     ;   selectchk(can, Items1, Items2)
@@ -475,7 +492,11 @@ attr_value(W, N, K, V) :- world_object_attrs(W, N, As), memberchk(K-V, As).
 %!  np_matches(+W, +NP, +Name, +Depth) is semidet.
 np_matches(W, NP, N, Depth) :-
     world_object(W, N, _, _, _),
-    (   np_prop(NP, name(Nm)) -> N == Nm ; np_is_part(NP) ),
+    (   np_prop(NP, name(Nm0)) -> name_part(W, Nm0, Nm), N == Nm ; np_is_part(NP) ),
+    (   np_prop(NP, noun(S)), defined_noun(S, _, Def)
+    ->  Def = like(DNP), Depth < 4, D1 is Depth + 1, np_matches(W, DNP, N, D1)
+    ;   true
+    ),
     forall(( member(K, [colour, size, shape]), P =.. [K, V], np_prop(NP, P) ),
            attr_value(W, N, K, V)),
     NP = np(_, Mods),
@@ -543,7 +564,10 @@ compared(W, It, NP, Ns0, Ns) :-
     ).
 
 denote_(W, NP, [], _, Ref) :- !,
-    (   np_prop(NP, name(N)), \+ world_object(W, N, _, _, _)
+    (   np_prop(NP, noun(S)), defined_noun(S, S1, stack(_))
+    ->  format(atom(T), "A ~w is a stack of parts, not one part: say which parts, or \"build a ~w\".", [S1, S1]),
+        Ref = error(T)
+    ;   np_prop(NP, name(N)), \+ world_object(W, N, _, _, _)
     ->  Ref = create(N)
     ;   np_prop(NP, name(N)), NP = np(_, [M|_])
     ->  mod_text(M, MT), Ref = not_rel(N, MT)
@@ -605,6 +629,7 @@ ref_one(special(K), _, error(T)) :- !,
 ref_one(no_it, _, error('I don''t know what "it" refers to.')) :- !.
 ref_one(not_holding, _, error('I am not holding anything.')) :- !.
 ref_one(no_them, _, error('I don''t know what "them" refers to.')) :- !.
+ref_one(error(T), _, error(T)) :- !.
 ref_one(not_both(_, Ns), _, error(M)) :- !,
     (   Ns == [] -> M = 'There are none of them, not two.'
     ;   length(Ns, K), number_text(K, KT), names_text(Ns, ' and ', NT),
@@ -689,6 +714,10 @@ focus_discourse(Out, Focus, d(It0, C), d(It, C)) :-
     ).
 
 form_outcome(social(K), _, _, answer(T), keep) :- !, social_answer(K, T).
+form_outcome(statement(Subj, Rest), W, D, Out, Focus) :- !,
+    catch(statement(Subj, Rest, W, D, Out, Focus), stop(Out0), ( Out = Out0, Focus = keep )).
+form_outcome(claim(NP, Preds), W, D, answer(T), Focus) :- !,
+    catch(claim_answer(NP, Preds, W, D, T, Focus), stop(error(T)), Focus = keep).
 form_outcome(capability(Fs), W, D0, Out, Focus) :- !,
     interpret_forms(Fs, W, D0, d(Focus, _), Out0),
     (   Out0 = goals(Gs) -> capability_answer(Gs, W, T), Out = answer(T)
@@ -782,6 +811,20 @@ command(help, _, _, _, Args, _, _, goals([english_help(Topic)]), keep) :- !,
     ;   Topic = english
     ).
 command(initialize, _, _, _, _, _, _, goals([reset_world]), none) :- !.
+command(name, _, _, _, Args, W, D, goals([rename(A, N)]), N) :- !,
+    (   Args = [obj([NP]), obj([NNP])], np_prop(NNP, name(N))
+    ->  part(W, D, NP, A)
+    ;   refuse('Say which part and its new name: "call the biggest block superblock".')
+    ).
+command(build, _, _, _, Args, W, d(It, _), Out, keep) :- !,
+    (   first_object(Args, NP) -> true ; refuse('Build what?') ),
+    (   np_prop(NP, noun(S0)), defined_noun(S0, S, Def) -> true
+    ;   np_text(NP, T0), memberchk(T0, [one, 'a one', 'another one']), It = kind(S), word_def_(S, Def) -> true
+    ;   refuse('I can build what you define first, for example "a tower is a stack of three parts".')
+    ),
+    build_goals(W, S, Def, Out).
+command(save, _, _, false, Args, _, _, goals([save_words]), keep) :-
+    first_object(Args, NP), np_kind(NP, words), !.
 command(T, _, _, false, Args, _, _, Out, keep) :-
     memberchk(T, [show, draw, save]),
     pps(Args, PPs), member(pp(P, nps([NP|_])), PPs), memberchk(P, [in, to, as]),
@@ -1161,10 +1204,327 @@ move_to_spot(A, Held, L, T, seq([answer(T), goals([G])])) :-
 
 spot_reachable(L) :- \+ planner:reach_problem(L, _).
 
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   Statements, claims and the user's words
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%   A name as the user says it: the part, or the part an old name (from
+%   before "call part3 superblock") now belongs to.
+name_part(W, N0, N) :-
+    (   world_object(W, N0, _, _, _) -> N = N0
+    ;   alias_part(W, N0, 5, N1) -> N = N1
+    ;   N = N0
+    ).
+
+%   An alias chain (superblock -> part3 -> bigblock) to a part of W.
+alias_part(W, N0, Hops, N) :-
+    Hops > 0, alias_(N0, N1), N1 \== N0,
+    (   world_object(W, N1, _, _, _) -> N = N1
+    ;   H1 is Hops - 1, alias_part(W, N1, H1, N)
+    ), !.
+
+%!  pragma_word(?Noun, ?Definition) is nondet.
+%
+%   The nouns the user defined: like(NP) ("a widget is a red cube") or
+%   stack([Count-NP, ...]) ("a tower is a stack of three parts").
+pragma_word(N, D) :- word_def_(N, D).
+
+%   defined_noun(+Stem, -Noun, -Def): Stem is a defined noun or its plural.
+defined_noun(S, N, D) :-
+    (   word_def_(S, D) -> N = S
+    ;   atom_concat(N, s, S), word_def_(N, D) -> true
+    ;   atom_concat(N, es, S), word_def_(N, D)
+    ).
+
+%   statement(+Subj, +Items, +W, +D, -Out, -Focus)
+%   "part1 is mine", "I own the parts which are not red", "a tower is a
+%   stack of three parts", "a widget is a red cube", "part1 is red".
+statement([NP], [np(Ws)], W, D, Out, Focus) :-
+    np_words(Ws, ONP), np_prop(ONP, pron(mine)), !,
+    np_names(W, D, NP, Ns),
+    own_goals(Ns, Gs), Out = seq([goals(Gs), answer('I understand.')]), set_focus(Ns, Focus).
+statement([NP], [ving(own)|Items], W, D, Out, Focus) :-
+    np_prop(NP, pron(me)), !,
+    (   phrase(nps(ONPs0), Items, Rest), attach_pps(ONPs0, Rest, ONPs) -> true
+    ;   refuse('What do you own?')
+    ),
+    foldl([O, A0, A]>>( np_names(W, D, O, Ms), append(A0, Ms, A) ), ONPs, [], Ns),
+    own_goals(Ns, Gs), Out = seq([goals(Gs), answer('I understand.')]), set_focus(Ns, Focus).
+statement([SNP], [np(Ws)|Rest], _, _, Out, kind(S)) :-
+    np_prop(SNP, new_word), np_prop(SNP, noun(S0)), !,
+    (   np_prop(SNP, det(a)) -> true
+    ;   refuse('To define a word, say what one is: "a tower is a stack of three parts".')
+    ),
+    ( atom_concat(S1, s, S0), np_prop(SNP, plural) -> S = S1 ; S = S0 ),
+    np_words(Ws, DNP),
+    (   np_prop(DNP, noun(K)), memberchk(K, [stack, pile])
+    ->  (   Rest = [prep(of)|Rest1], phrase(nps(PNPs), Rest1, [])
+        ->  maplist(stack_unit, PNPs, Specs), Def = stack(Specs)
+        ;   refuse('Say what the stack is made of: "a ~w is a stack of three parts".', [S])
+        )
+    ;   np_is_part(DNP), \+ np_prop(DNP, name(_)), Rest == []
+    ->  Def = like(DNP)
+    ;   refuse('I can learn a word for a kind of part ("a widget is a red cube") or for a stack of parts ("a tower is a stack of three parts").')
+    ),
+    format(atom(T), "I understand: a ~w is ~w.", [S, '~w']),
+    def_text(Def, DT), format(atom(T1), T, [DT]),
+    Out = seq([goals([define_word(S, Def)]), answer(T1)]).
+statement(Subj, Items, W, D, answer(T), Focus) :-
+    phrase(preds(Preds), Items), Preds = [_|_], !,
+    answer_question(is, none, Subj, Preds, false, W, D, answer(T0), Focus),
+    ( T0 == 'Yes.' -> T = 'Yes, that is right.' ; T = T0 ).
+statement([NP], [np(Ws)], W, D, answer(T), N) :-
+    np_words(Ws, KNP), np_is_part(KNP), \+ np_prop(KNP, name(_)), !,
+    part(W, D, NP, N),
+    (   np_matches(W, KNP, N, 0) -> T = 'Yes, that is right.'
+    ;   describe(W, N, DT), format(atom(T), "No. ~w", [DT])
+    ).
+statement(_, _, _, _, _, _) :-
+    refuse('I don''t understand that statement.').
+
+own_goals(Ns, Gs) :- findall(set_attr(N, owner, user), member(N, Ns), Gs).
+
+%   "anything on part3" after "own": the PPs modify the object.
+attach_pps(NPs, [], NPs) :- !.
+attach_pps(NPs0, Items, NPs) :-
+    append(Init, [Last0], NPs0),
+    phrase(pps_items(PPs), Items),
+    attach_chain([Last0], PPs, [Last]),
+    append(Init, [Last], NPs).
+
+pps_items([pp(P, O)|Ps]) --> [prep(P)], pp_object(O), !, pps_items(Ps).
+pps_items([]) --> [].
+
+%   "three parts" -> 3-NP; "a red cube" -> 1-NP
+stack_unit(NP, K-NP) :-
+    (   np_prop(NP, count(K0)) -> K = K0
+    ;   np_prop(NP, plural) -> np_text(NP, T), refuse('How many ~w?', [T])
+    ;   K = 1
+    ).
+
+def_text(like(NP), T) :- np_description(NP, D), format(atom(T), "a ~w", [D]).
+def_text(stack(Specs), T) :-
+    maplist([K-NP, X]>>( np_head_text(NP, H), format(atom(X), "~w", [H]), ignore(K = _) ), Specs, Xs),
+    names_text(Xs, ' and ', XT), format(atom(T), "a stack of ~w", [XT]).
+
+%   claim_answer(+NP, +Preds, +W, +D, -Text, -Focus)
+%   "there are four parts on the table": No, only three of them: ...
+claim_answer(NP, Preds, W, D, T, Focus) :-
+    np_candidates(W, NP, 0, Ns0),
+    include([N]>>preds_hold(W, D, Preds, N), Ns0, Ns),
+    length(Ns, L), names_text(Ns, ' and ', NT), set_focus(Ns, Focus),
+    (   np_prop(NP, count(K))
+    ->  (   L =:= K -> format(atom(T), "Yes: ~w.", [NT])
+        ;   L =:= 0 -> T = 'No, there are none.'
+        ;   number_text(L, LT),
+            (   L < K -> format(atom(T), "No, only ~w of them: ~w.", [LT, NT])
+            ;   format(atom(T), "No, there are ~w of them: ~w.", [LT, NT])
+            )
+        )
+    ;   L =:= 0 -> T = 'No, there is none.'
+    ;   format(atom(T), "Yes: ~w.", [NT])
+    ).
+
+%   The piles of the world a stack definition fits: [Bottom, ..., Top],
+%   a pile standing on the table, one part on each, as many parts as the
+%   definition names, each part fitting a different one of its units.
+stack_instances(W, stack(Specs), Piles) :-
+    findall(P, ( world_objects(W, All), member(B, All), part_support(W, B, on_table),
+                 pile_up(W, B, P), fits_specs(W, Specs, P) ), Piles).
+
+pile_up(W, B, [B|Ps]) :-
+    world_on_top_of(W, B, Tops),
+    (   Tops == [] -> Ps = []
+    ;   Tops = [T] -> pile_up(W, T, Ps)
+    ).
+
+fits_specs(W, Specs, Parts) :-
+    foldl([K-NP, U0, U]>>( length(L, K), maplist(=(NP), L), append(U0, L, U) ), Specs, [], Units),
+    length(Units, N), length(Parts, N),
+    assign_units(W, Units, Parts).
+
+assign_units(_, [], []).
+assign_units(W, [U|Us], Parts) :-
+    select(P, Parts, Rest), np_matches(W, U, P, 1), !,
+    assign_units(W, Us, Rest).
+
+pile_text(P, T) :- reverse(P, R), atomic_list_concat(R, ' on ', T).
+
+%   "are there any towers?", "how many towers are there?"
+kind_answer(Q, NP, W, T, kind(S)) :-
+    np_prop(NP, noun(S0)), defined_noun(S0, S, Def), Def = stack(_),
+    stack_instances(W, Def, Piles),
+    maplist(pile_text, Piles, PTs), names_text(PTs, ' and ', PT),
+    length(Piles, L),
+    (   Q == how
+    ->  (   L =:= 0 -> T = 'None.'
+        ;   L =:= 1 -> format(atom(T), "One: ~w.", [PT])
+        ;   number_text(L, LT0), upcase_first(LT0, LT), format(atom(T), "~w of them: ~w.", [LT, PT])
+        )
+    ;   (   L =:= 0 -> T = 'No.' ; format(atom(T), "Yes: ~w.", [PT]) )
+    ).
+
+%!  build_goals(+W, +Noun, +Def, -Out) is det.
+%
+%   "build one": the parts of a stack definition, chosen from the parts
+%   that are free (on the table, nothing on them), the biggest footprint
+%   at the bottom; refused when there are not enough.
+build_goals(W, S, stack(Specs), Out) :- !,
+    foldl([K-NP, U0, U]>>( length(L, K), maplist(=(NP), L), append(U0, L, U) ), Specs, [], Units),
+    length(Units, N),
+    (   N < 2 -> refuse('A stack of one part is just the part.') ; true ),
+    world_objects(W, All),
+    include([P]>>( part_support(W, P, on_table), world_on_top_of(W, P, []) ), All, Free),
+    (   length(Chosen, N), choose_units(W, Units, Free, Chosen)
+    ->  true
+    ;   length(Free, F), number_text(N, NT),
+        refuse('I need ~w free parts of the right kind for a ~w, and I cannot find them (~d parts are free).', [NT, S, F])
+    ),
+    maplist([P, A-P]>>( world_object_box(W, P, box(X0,X1,Y0,Y1,_,_)), A is -(X1-X0)*(Y1-Y0) ), Chosen, Ks),
+    keysort(Ks, Sorted), pairs_values(Sorted, [Bottom|Up]),
+    stack_goals(W, Bottom, Up, Gs),
+    pile_text([Bottom|Up], PT),
+    format(atom(T), "I will build a ~w: ~w.", [S, PT]),
+    Out = seq([answer(T), goals(Gs)]).
+build_goals(_, S, _, _) :-
+    refuse('A ~w is a kind of part; I can only build stacks of parts.', [S]).
+
+choose_units(_, [], _, []).
+choose_units(W, [U|Us], Free, [P|Ps]) :-
+    select(P, Free, Rest), np_matches(W, U, P, 1),
+    choose_units(W, Us, Rest, Ps).
+
+stack_goals(W, C, [B, A], [stack(A, B, C, L)]) :- !, world_object(W, C, L, _, _).
+stack_goals(_, B, Up, Gs) :-
+    foldl([P, Prev-G0, P-G]>>append(G0, [putOn(P, Prev)], G), Up, B-[], _-Gs).
+
+%   The new words in a parse that are not words the user taught (a part's
+%   name, a defined noun) and not being taught in this clause (the name in
+%   "call ... superblock" or "... called bob", the noun a statement
+%   defines): the first of them is said as an unknown word.
+new_word_problem(Frames, Tokens, Msg) :-
+    current_world(W),
+    clauses(Frames, Cs), member(C, Cs),
+    member(frame(Role, Ws), C), nth1(I, Ws, w(Tok, Stem, _, Prod, As)), memberchk(new-yes, As),
+    \+ new_word_ok(W, C, Role, Ws, I, Tok, Stem, Prod), !,
+    (   member(t(Tok, _, TAs), Tokens), memberchk(suggest-Sugg, TAs), Sugg = [_|_]
+    ->  maplist([S, Q]>>format(atom(Q), "\"~w\"", [S]), Sugg, Qs),
+        names_text(Qs, ' or ', ST),
+        format(atom(Msg), "I don't know the word \"~w\". Did you mean ~w?", [Tok, ST])
+    ;   format(atom(Msg), "I don't know the word \"~w\".", [Tok])
+    ).
+
+new_word_ok(W, _, _, _, _, Tok, _, 'NAME') :- name_part(W, Tok, N), world_object(W, N, _, _, _), !.
+new_word_ok(_, _, _, Ws, I, _, _, 'NAME') :- I > 1, I0 is I - 1, nth1(I0, Ws, w(_,_,_,'CALLED',_)), !.
+new_word_ok(_, C, _, _, _, _, _, 'NAME') :-
+    member(frame(act, AWs), C), member(w(_, _, _, 'VERB', As), AWs), memberchk(task-name, As), !.
+new_word_ok(_, _, _, _, _, _, Stem, 'NOUN') :- defined_noun(Stem, _, _), !.
+new_word_ok(_, [frame(decl, _), frame(np, Ws)|_], np, Ws, _, _, _, 'NOUN').
+
+%!  pragma_words_file(-File) is det.
+%
+%   Where "save the words" writes the user's nouns and names, and where
+%   the shell reads them at start: $RVG_WORDS, else
+%   $XDG_CONFIG_HOME/rvg/words.pl, else ~/.config/rvg/words.pl.
+pragma_words_file(F) :-
+    (   getenv('RVG_WORDS', F0), F0 \== '' -> F = F0
+    ;   getenv('XDG_CONFIG_HOME', X), X \== '' -> atomic_list_concat([X, '/rvg/words.pl'], F)
+    ;   getenv('HOME', H), H \== '' -> atomic_list_concat([H, '/.config/rvg/words.pl'], F)
+    ;   F = 'rvg-words.pl'
+    ).
+
+%!  pragma_load_words is det.
+%
+%   Reads the words file once (if there is one): its terms are data,
+%   word(Noun, Definition) and name(Old, New), each checked; nothing in it
+%   is run.  A term that is not one of them is reported and skipped.
+pragma_load_words :-
+    (   words_loaded_ -> true
+    ;   assertz(words_loaded_),
+        pragma_words_file(F),
+        (   exists_file(F)
+        ->  catch(setup_call_cleanup(open(F, read, S), read_words(S, F), close(S)), E,
+                  ( message_to_text(E, T), format(user_error, "rvg: ~w: ~w~n", [F, T]) ))
+        ;   true
+        )
+    ).
+
+read_words(S, F) :-
+    repeat,
+    read_term(S, T, [term_position(Pos)]),
+    stream_position_data(line_count, Pos, Line),
+    (   T == end_of_file -> !
+    ;   load_word(T) -> fail
+    ;   format(user_error, "rvg: ~w:~d: not a word or a name, skipped~n", [F, Line]), fail
+    ).
+
+load_word(word(N, D)) :- atom(N), valid_def(D), retractall(word_def_(N, _)), assertz(word_def_(N, D)).
+%   name(Old, New): the part called Old was renamed New.  In a world that
+%   still says Old, New names it; in one that says New, Old does.
+load_word(name(Old, New)) :-
+    atom(Old), atom(New),
+    retractall(alias_(Old, _)), assertz(alias_(Old, New)),
+    retractall(alias_(New, _)), assertz(alias_(New, Old)).
+
+valid_def(like(np(Ps, Ms))) :- is_list(Ps), is_list(Ms), ground(Ps-Ms).
+valid_def(stack(Specs)) :- is_list(Specs), Specs \== [],
+    forall(member(S, Specs), ( S = K-np(Ps, Ms), integer(K), K > 0, is_list(Ps), is_list(Ms), ground(Ps-Ms) )).
+
+%   "save the words": every defined noun and renamed part, written whole
+%   (a temporary file, then rename) and only over a regular file (the
+%   planner's checks for its pictures); Why when it cannot.
+save_words(F, Why) :-
+    pragma_words_file(F0),
+    file_directory_name(F0, Dir),
+    (   exists_directory(Dir) -> true ; catch(make_directory_path(Dir), _, true) ),
+    planner:picture_target(F0, F, Problem),
+    (   Problem == none
+    ->  with_output_to(string(Text),
+            ( format("% The words rvg learned (\"save the words\"); read as data, never run.~n"),
+              forall(word_def_(N, D), format("~q.~n", [word(N, D)])),
+              forall(alias_(O, N), format("~q.~n", [name(O, N)])) )),
+        current_prolog_flag(pid, Pid),
+        format(atom(Tmp), "~w.~w.tmp", [F, Pid]),
+        catch(( setup_call_cleanup(open(Tmp, write, S, [encoding(utf8)]), write(S, Text), close(S)),
+                rename_file(Tmp, F) ), E, true),
+        (   var(E) -> Why = none
+        ;   catch(delete_file(Tmp), _, true), message_to_text(E, Why)
+        )
+    ;   Problem = file(Why) -> true
+    ;   Why = 'the words file has no usable name'
+    ).
+
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Questions
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
+answer_question(Q, QNP, Subj, _, Exist, W, _, answer(T), Focus) :-
+    (   QNP \== none, memberchk(Q, [how, which]) -> NP = QNP
+    ;   Q == is, Exist == true, Subj = [NP|_]
+    ),
+    kind_answer(Q, NP, W, T, Focus), !.
+answer_question(Q, QNP, [Me|_], Preds, _, W, D, answer(T), Focus) :-
+    np_prop(Me, pron(me)), select(ving(own, Obj), Preds, Rest), !,
+    world_objects(W, All),
+    (   Q == is
+    ->  (   Obj = [ONP|_] -> include([X]>>(X = pp(_, _)), Rest, PPs), attach_chain([ONP], PPs, [ONP1])
+        ;   refuse('Do you own what?')
+        ),
+        (   denote(W, D, ONP1, set(Ns))
+        ->  include([N]>>attr_value(W, N, owner, user), Ns, Own),
+            (   Own == [] -> T = 'No.', Focus = keep
+            ;   names_text(Own, ' and ', OT), format(atom(T), "Yes: ~w.", [OT]), set_focus(Own, Focus)
+            )
+        ;   part(W, D, ONP1, N), Focus = N,
+            ( attr_value(W, N, owner, user) -> T = 'Yes.' ; T = 'No.' )
+        )
+    ;   include([N]>>( attr_value(W, N, owner, user),
+                       ( QNP == none -> true ; np_matches(W, QNP, N, 0) ) ), All, Own),
+        (   Own == [] -> T = 'Nothing.', Focus = keep
+        ;   names_text(Own, ' and ', OT), format(atom(T), "~w.", [OT]), set_focus(Own, Focus)
+        )
+    ).
 answer_question(where, _, Subj, _, _, W, D, answer(T), Focus) :- !,
     (   Subj = [NP|_] -> true ; refuse('Where is what?') ),
     (   memberchk_kind(NP, [arm, gripper])
@@ -1399,10 +1759,25 @@ article(Words, A) :-
 pragma_goal(english_help(_)).
 pragma_goal(show_world).
 pragma_goal(reset_world).
+pragma_goal(define_word(_, _)).
+pragma_goal(save_words).
 
 run_pragma_goal(english_help(prolog)) :- !, planner:help.
 run_pragma_goal(english_help(_)) :- !, forall(english_help_line(L), format("~w~n", [L])).
 run_pragma_goal(show_world) :- !, current_world(W), show_world(W).
+run_pragma_goal(define_word(S, Def)) :- !,
+    retractall(word_def_(S, _)), assertz(word_def_(S, Def)).
+run_pragma_goal(note_alias(Old, New)) :- !,
+    retractall(alias_(Old, _)), assertz(alias_(Old, New)),
+    forall(retract(alias_(A, Old)), assertz(alias_(A, New))).
+run_pragma_goal(save_words) :- !,
+    retractall(pragma_failed_(_)),
+    save_words(F, Why),
+    (   Why == none
+    ->  aggregate_all(count, word_def_(_, _), NW), aggregate_all(count, alias_(_, _), NN),
+        format("I saved ~d word(s) and ~d name(s) in ~w; the shell reads them when it starts.~n", [NW, NN, F])
+    ;   format(atom(R), "~w: ~w", [F, Why]), assertz(pragma_failed_(R)), fail
+    ).
 run_pragma_goal(reset_world) :- !,
     reset_world(W), set_world(W), retractall(planner:motionCommand(_,_,_)),
     (   planner:setting_value(connected, yes)
@@ -1478,6 +1853,9 @@ goal_english(grip, 'close the gripper') :- !.
 goal_english(unGrip, 'open the gripper') :- !.
 goal_english(depart, 'raise the arm') :- !.
 goal_english(world(svg(F)), T) :- !, format(atom(T), "draw the world in ~w", [F]).
+goal_english(save_words, 'save the words') :- !.
+goal_english(rename(A, B), T) :- !, format(atom(T), "call ~w ~w", [A, B]).
+goal_english(define_word(S, _), T) :- !, format(atom(T), "learn the word ~w", [S]).
 goal_english(saveMoves(F), T) :- atom(F), \+ memberchk(F, [yes, no]), !, format(atom(T), "save the moves in ~w", [F]).
 goal_english(G, T) :- goal_line(G, T).
 
@@ -1521,6 +1899,10 @@ line_(input(Text, Tokens, fail(I, _Trace)), failed) :- !,
         )
     ;   format("I don't understand \"~w\": it stops before it is complete.~n", [Text])
     ).
+line_(input(_, Tokens, parse(Frames)), failed) :-
+    pragma_load_words,
+    new_word_problem(Frames, Tokens, Msg), !,
+    format("~w~n", [Msg]).
 line_(input(_, _, parse(Frames)), Status) :-
     clauses(Frames, Cs),
     discourse(D0),
@@ -1809,11 +2191,17 @@ perform_steps_([step(Gs)|Ss], Done, St) :-
 
 perform_goals([], D, D).
 perform_goals([G|Gs], D0, D) :-
-    ( option(goals, true) -> goal_line(G, GT), format("goal: ~w~n", [GT]) ; true ),
+    (   option(goals, true), \+ memberchk(G, [define_word(_, _)])
+    ->  goal_line(G, GT), format("goal: ~w~n", [GT])
+    ;   true
+    ),
     (   run_goal(G)
     ->  ( counts_as_action(G) -> D1 is D0 + 1 ; D1 = D0 ),
         perform_goals(Gs, D1, D)
-    ;   ( planner:last_failure(R) -> reason_text(R, RT) ; RT = 'it could not be done' ),
+    ;   (   pragma_goal(G), pragma_failed_(R) -> reason_text(R, RT)
+        ;   planner:last_failure(R) -> reason_text(R, RT)
+        ;   RT = 'it could not be done'
+        ),
         goal_english(G, E),
         (   option(quiet, false), \+ pragma_goal(G)
         ->  (   D0 > 0              % the planner's report said why
@@ -1830,7 +2218,11 @@ perform_goals([G|Gs], D0, D) :-
 counts_as_action(G) :- \+ pragma_goal(G), \+ G = world, \+ G = world(_).
 
 run_goal(G) :- pragma_goal(G), !, run_pragma_goal(G).
-run_goal(G) :-
+run_goal(rename(A, N)) :- !,              % the old name still works
+    run_planner_goal(rename(A, N)), run_pragma_goal(note_alias(A, N)).
+run_goal(G) :- run_planner_goal(G).
+
+run_planner_goal(G) :-
     (   option(quiet, true), \+ memberchk(G, [world, help]), \+ G = world(_)
     ->  with_output_to(string(_), planner:G)
     ;   planner:G

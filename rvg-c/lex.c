@@ -190,7 +190,8 @@ static int parse_entry(loader *L)
     else if (rvg_scan_is(s, "coord")) e->cls = RVG_CLASS_COORD;
     else if (rvg_scan_is(s, "name")) e->cls = RVG_CLASS_NAME;
     else if (rvg_scan_is(s, "file")) e->cls = RVG_CLASS_FILE;
-    else return free(lead), rvg_scan_error(s, "Expected number, coord, name or file but found %s", rvg_scan_what(s));
+    else if (rvg_scan_is(s, "new")) e->cls = RVG_CLASS_NEW;
+    else return free(lead), rvg_scan_error(s, "Expected number, coord, name, file or new but found %s", rvg_scan_what(s));
   } else if (s->kind == RVG_TOK_PUNCT) {
     if (s->text[0] == '%' || (unsigned char)s->text[0] < 33 || (unsigned char)s->text[0] > 126)
       return free(lead), rvg_scan_error(s, "Expected spelling but found %s", rvg_scan_what(s));
@@ -386,6 +387,16 @@ static int is_name_word(const char *w)
   return digit;
 }
 
+/* A word of letters (and '_') that no entry spells: the `new` class,
+** for a word the user is about to define or a name without a digit. */
+static int is_new_word(const char *w)
+{
+  if (!isalpha((unsigned char)w[0])) return 0;
+  for (const char *p = w; *p; p++)
+    if (!isalpha((unsigned char)*p) && *p != '_') return 0;
+  return 1;
+}
+
 /* A file name as the robot tokenizer makes it (parse.c): no spaces, a
 ** '/' or a '.', and a letter or digit. */
 static int is_file_word(const char *w)
@@ -445,7 +456,7 @@ int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
   }
   int cls = word[0] == '[' ? RVG_CLASS_COORD : is_number(word) ? RVG_CLASS_NUMBER
           : is_name_word(word) ? RVG_CLASS_NAME : is_file_word(word) ? RVG_CLASS_FILE
-          : RVG_CLASS_NONE;
+          : is_new_word(word) ? RVG_CLASS_NEW : RVG_CLASS_NONE;
   if (cls != RVG_CLASS_NONE)
     for (int i = 0; i < x->n && out->n < 16; i++)
       if (x->e[i].cls == cls) out->idx[out->n++] = i;
@@ -486,7 +497,7 @@ void rvg_lex_print(const rvg_lexicon *x, FILE *f)
   fprintf(f, "entries\n");                /* macros are written expanded */
   for (int i = 0; i < x->n; i++) {
     const rvg_entry *e = &x->e[i];
-    static const char *cls[] = { "", "number", "coord", "name", "file" };
+    static const char *cls[] = { "", "number", "coord", "name", "file", "new" };
     rvg_scan_put_lead(f, e->lead);
     if (e->cls) fprintf(f, "class %s cat", cls[e->cls]);
     else fprintf(f, "e %s cat", e->spelling);

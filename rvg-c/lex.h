@@ -13,7 +13,8 @@ enum rvg_class {                     /* token classes (extension) */
   RVG_CLASS_NUMBER,                  /* any number: 90, -5, 3.75 */
   RVG_CLASS_COORD,                   /* [8,0,0], (8, 0, 0), 8 0 0 */
   RVG_CLASS_NAME,                    /* an unknown name with a digit: part4 */
-  RVG_CLASS_FILE                     /* a file name: cell.svg, /tmp/x.svg */
+  RVG_CLASS_FILE,                    /* a file name: cell.svg, /tmp/x.svg */
+  RVG_CLASS_NEW                      /* a word no entry spells: tower, superblock */
 };
 
 enum {                               /* morphology flags (extension) */

@@ -850,6 +850,16 @@ int rvg_parse_run(rvg_parser *p, const rvg_sentence *s)
   p->exhausted = 0;
   if (s->n == 0) { p->status = RVG_FAIL; p->mem = 0; return p->status; }
   p->status = p->strategy == RVG_QUEUE ? run_queue(p, s) : run_backtrack(p, s);
+  /* A sentence that fails with a word only the `new` class took (a word
+  ** no entry spells) fails on that word: "fly to the moon" is "fly is not
+  ** in lexicon", as without the class. */
+  if ((p->status == RVG_FAIL || p->status == RVG_ENDFAIL) && !p->exhausted)
+    for (int w = 0; w < s->n; w++)
+      if (s->lk[w].n > 0 && p->x->e[s->lk[w].idx[0]].cls == RVG_CLASS_NEW) {
+        p->unknown = w;
+        p->status = RVG_UNKNOWN;
+        break;
+      }
   p->mem = p->arena->total;
   return p->status;
 }

@@ -228,17 +228,35 @@ static int put_attrs(term_t t, const rvg_entry *e)
   return 1;
 }
 
-/* [t(Token, Stem, Attrs), ...] */
+/* [Suggestion, ...]: the lexicon's nearest spellings of word */
+static int put_suggestions(term_t l, const rvg_lexicon *x, const char *word)
+{
+  char sugg[3][64];
+  int ns = rvg_lex_suggest(x, word, sugg, 3);
+  term_t h = PL_new_term_ref();
+  int ok = PL_put_nil(l);
+  for (int k = ns - 1; k >= 0 && ok; k--) ok = put_atom(h, sugg[k]) && PL_cons_list(l, h, l);
+  return ok;
+}
+
+/* [t(Token, Stem, Attrs), ...]; a word only the `new` class took also
+** has suggest-[Spelling, ...] in Attrs, so that Pragma can say "I don't
+** know the word ..." when it is not a word the user defined. */
 static int put_tokens(term_t t, const rvg_lexicon *x, const rvg_sentence *s)
 {
-  functor_t f = PL_new_functor(PL_new_atom("t"), 3);
+  functor_t f = PL_new_functor(PL_new_atom("t"), 3), minus = PL_new_functor(PL_new_atom("-"), 2);
   term_t a = PL_new_term_refs(3), item = PL_new_term_ref();
+  term_t k = PL_new_term_ref(), v = PL_new_term_ref(), kv = PL_new_term_ref();
   if (!PL_put_nil(t)) return 0;
   for (int i = s->n - 1; i >= 0; i--) {
     const rvg_lookup *lk = &s->lk[i];
     const rvg_entry *e = lk->n > 0 ? &x->e[lk->idx[0]] : NULL;
     if (!put_atom(a, s->word[i]) || !put_atom(a + 1, lk->n > 0 && lk->stem[0] ? lk->stem : s->word[i]) ||
-        !put_attrs(a + 2, e) || !PL_cons_functor_v(item, f, a) || !PL_cons_list(t, item, t)) return 0;
+        !put_attrs(a + 2, e)) return 0;
+    if (e && e->cls == RVG_CLASS_NEW &&
+        (!put_atom(k, "suggest") || !put_suggestions(v, x, s->word[i]) ||
+         !PL_cons_functor(kv, minus, k, v) || !PL_cons_list(a + 2, kv, a + 2))) return 0;
+    if (!PL_cons_functor_v(item, f, a) || !PL_cons_list(t, item, t)) return 0;
   }
   return 1;
 }
@@ -353,11 +371,8 @@ static int furthest_word(const rvg_parser *p)
 /* unknown(Index, [Suggestion, ...]) */
 static int put_unknown(term_t t, const rvg_parser *p, const rvg_sentence *s)
 {
-  char sugg[3][64];
-  int ns = rvg_lex_suggest(p->x, s->word[p->unknown], sugg, 3);
-  term_t l = PL_new_term_ref(), h = PL_new_term_ref(), i = PL_new_term_ref();
-  int ok = PL_put_nil(l);
-  for (int k = ns - 1; k >= 0 && ok; k--) ok = put_atom(h, sugg[k]) && PL_cons_list(l, h, l);
+  term_t l = PL_new_term_ref(), i = PL_new_term_ref();
+  int ok = put_suggestions(l, p->x, s->word[p->unknown]);
   return ok && PL_put_integer(i, p->unknown) &&
          PL_cons_functor(t, PL_new_functor(PL_new_atom("unknown"), 2), i, l);
 }

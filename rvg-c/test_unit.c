@@ -275,8 +275,13 @@ static void morphology(void **st)
   assert_int_equal(RX->e[lk.idx[0]].cls, RVG_CLASS_NAME);
   assert_true(rvg_lex_lookup(RX, "-3.5", &lk) > 0);
   assert_int_equal(RX->e[lk.idx[0]].cls, RVG_CLASS_NUMBER);
-  assert_int_equal(rvg_lex_lookup(RX, "redder", &lk), 0);
-  assert_int_equal(rvg_lex_lookup(RX, "reds", &lk), 0);   /* adjectives take no -s */
+  /* no entry spells them and no morphology reaches one: only the `new`
+  ** class (a word to define, or a name) takes them */
+  assert_true(rvg_lex_lookup(RX, "redder", &lk) > 0);
+  assert_int_equal(RX->e[lk.idx[0]].cls, RVG_CLASS_NEW);
+  assert_true(rvg_lex_lookup(RX, "reds", &lk) > 0);       /* adjectives take no -s */
+  assert_int_equal(RX->e[lk.idx[0]].cls, RVG_CLASS_NEW);
+  assert_int_equal(rvg_lex_lookup(RX, "9lives", &lk), 0); /* not a word at all */
 }
 
 /* File names are one token, as typed (case kept): a '/' or an extension

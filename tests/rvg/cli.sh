@@ -7,6 +7,7 @@ RVG=${1:-./rvg}
 case "$RVG" in /*) ;; *) RVG="$(pwd)/$RVG" ;; esac
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 T=$(mktemp -d "${TMPDIR:-/tmp}/rvg-cli.XXXXXX") || exit 2
+RVG_WORDS=$T/words.pl; export RVG_WORDS   # never the user's own words
 trap 'rm -rf "$T"' EXIT INT TERM
 cd "$T" || exit 2   # a planner run may leave MOVES.MIC in the working directory
 pass=0; fail=0

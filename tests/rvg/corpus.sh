@@ -13,6 +13,7 @@ grep -v '^#' "$DIR/corpus.tsv" | grep -v '^$' > "$tmp.tsv"
 set --
 while IFS='	' read -r s want; do set -- "$@" -c "$s"; done < "$tmp.tsv"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/rvg-corpus-work.XXXXXX")
+RVG_WORDS=$WORK/words.pl; export RVG_WORDS   # never the user's own words
 ( cd "$WORK" && "$RVG" --strategy "$STRAT" --reset --quiet --goals --echo "$@" ) 2>&1 \
   | sed "s#$WORK/#WORK/#g" > "$tmp.out"  # MOVES.MIC and pictures land in WORK, said as WORK/
 awk -v tsv="$tmp.tsv" '

@@ -6,6 +6,7 @@ case "$RVG" in /*) ;; *) RVG="$(pwd)/$RVG" ;; esac
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 pass=0; fail=0
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/rvg-e2e-work.XXXXXX")
+RVG_WORDS=$WORK/words.pl; export RVG_WORDS   # never the user's own words
 cd "$WORK" || exit 2   # MOVES.MIC and other planner files land here
 tmp=${TMPDIR:-/tmp}/rvg-e2e.$$
 check() {   # name, expected file, actual file

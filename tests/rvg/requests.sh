@@ -8,6 +8,7 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 W=$ROOT/tests/worlds
 pass=0; fail=0
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/rvg-requests.XXXXXX")
+RVG_WORDS=$WORK/words.pl; export RVG_WORDS   # never the user's own words
 cd "$WORK" || exit 2          # MOVES.MIC and anything else lands here
 trap 'cd /; rm -rf "$WORK"' EXIT
 ok()  { pass=$((pass+1)); }
@@ -110,6 +111,31 @@ same "create: 3 3 0" "goal: insert(part9,[3,3,0],[1.5,1.5,1.5]) | goal: set_attr
 same "create: at 3 3 0" "goal: insert(part9,[3,3,0],[1.5,1.5,1.5])" \
   "$(q "pick up part9" "at 3 3 0" | sed 's/.*create? at 3 3 0 | //; s/ | goal: set_attr.*//')"
 same "create: no" "create? no | All right, I did nothing." "$(q "pick up part9" "no" | sed 's/.*\(create? \)/\1/')"
+# -- statements and new words: names and answers after a rename, a defined
+#    noun checked and built, the words saved and read back by a new shell
+#    (RVG_WORDS), and a words file that cannot be written refused
+same "rename: later sentences and answers" "goal: rename(part3,superblock) | answer: superblock is at [8,0,0], on the table. | answer: superblock is at [8,0,0], on the table. | answer: part1 is to the left of superblock." \
+  "$(q "call the biggest block superblock" "where is superblock?" "where is part3?" "what is to the left of superblock?")"
+same "define and build" "answer: I understand: a tower is a stack of three parts. | answer: No. | answer: I will build a tower: part1 on part2 on part3. | goal: stack(part1,part2,part3,[8,0,0]) | answer: Yes: part1 on part2 on part3." \
+  "$(q "a tower is a stack of three parts" "are there any towers?" "build one" "are there any towers?")"
+same "define: a kind of part" "answer: I understand: a widget is a red cube. | goal: fetch(part1)" "$(q "a widget is a red cube" "pick up the widget")"
+same "build: not enough parts" "answer: I understand: a tower is a stack of four parts. | I need four free parts of the right kind for a tower, and I cannot find them (3 parts are free)." \
+  "$(q "a tower is a stack of four parts" "build a tower")"
+same "ownership" "goal: set_attr(part1,owner,user) | answer: I understand. | answer: Yes. | answer: No. | answer: part1." \
+  "$(q "part1 is mine" "do i own part1?" "do i own part2?" "which parts do i own?")"
+out=$(RVG_WORDS="$WORK/saved/words.pl" "$RVG" --quiet -c "a tower is a stack of three parts" -c "call part3 superblock" -c "save the words" 2>&1 | lines)
+same "save the words: says where" "I understand: a tower is a stack of three parts. | I saved 1 word(s) and 1 name(s) in $WORK/saved/words.pl; the shell reads them when it starts." "$out"
+out=$(RVG_WORDS="$WORK/saved/words.pl" "$RVG" --quiet -c "are there any towers?" -c "where is superblock?" 2>&1 | lines)
+same "saved words: read by a new shell" "No. | part3 is at [8,0,0], on the table." "$out"
+out=$("$RVG" --quiet -c "are there any towers?" 2>&1 | lines)
+same "unsaved words: forgotten" "I don't know the word \"towers\"." "$out"
+mkdir -p "$WORK/wdir"
+out=$(RVG_WORDS="$WORK/wdir" "$RVG" --quiet -c "save the words" 2>&1 | lines); rc=$?
+same "save the words: a directory is refused" "I could not save the words: $WORK/wdir: it is a directory." "$out"
+printf 'word(ok, like(np([kind(part)],[]))).\nshell(rm).\n:- halt.\n' > "$WORK/bad-words.pl"
+out=$(RVG_WORDS="$WORK/bad-words.pl" "$RVG" --quiet -c "pick up the ok" 2>&1 | lines)
+same "words file: data, never run" "rvg: $WORK/bad-words.pl:2: not a word or a name, skipped | rvg: $WORK/bad-words.pl:3: not a word or a name, skipped | Which ok do you mean: part1, part2 or part3?" "$out"
+
 # -- "on top of" in a question: directly on, or anywhere up the pile?  Asked
 #    only when the two readings answer differently, then remembered
 same "on top of: asked, 2" "which? 2 | answer: Two of them: part1 and part2. | answer: part1 and part2." \

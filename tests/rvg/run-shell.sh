@@ -5,6 +5,7 @@
 # TMSIM_SPEED scales the arm's motion time (default 0.1: ten times faster).
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/rvg-run.XXXXXX")
+RVG_WORDS=$TMP/words.pl; export RVG_WORDS   # never the user's own words
 # tmsim gets a session of its own, so a Ctrl-C typed to the shell (which
 # rvg answers by stopping the task before its next motion) does not reach
 # the simulated arm; rvg and this script stay in the foreground.
