@@ -17,6 +17,28 @@
       summary(Format, Args)          a task's completion line
       comment(Kind, Format, Args)    a MOVES.MIC comment, Kind plain|correction
       task_started(Goal)             a user task began (outermost call)
+      task_done(Goal)                that user task ended well (planner.pl's
+                                     run_user_task/2, the one place)
+      subtask_started(Kind)          a subtask of the running task began, and
+      subtask_ended(Kind, Status)    ended, Status done|failed (planner.pl's
+                                     subtask/2, the one place).  Kind:
+                                     fetchFromTo(A, Dest) Dest dest([X,Y,Z]),
+                                       on(B) or top_spot(Cleared, A)
+                                     putOn(A, B)  fetch(A)  placeAt([X,Y,Z])
+                                     clear_top(A)      clear what rests on A
+                                     store(Held, For)  put the held part away
+                                                       to fetch For
+                                     clear_spot([X,Y,Z], A)  clear a spot for
+                                                       A (the assembly flag)
+                                     restore(A, [X,Y,Z])  take A again, to
+                                                       the cleared spot
+                                     approach([X,Y,Z])  depart  rotate(Deg)
+                                     mate(A, B)  twist(A)  fasten(A, B)
+      request_started(Sentence, Clause, Goals)
+                                     Pragma (pragma.pl) performs one English
+                                     clause: the line as typed, the clause's
+                                     words, its planner goals; and
+      request_ended(Status)          it ended, Status ok|failed
       moved(From, To, Held)          the arm moved
       opened(From, To)               the gripper opened (MIC `open`)
       gripped(From, To, Width)       the gripper closed on Width (MIC `grip`)

@@ -231,7 +231,7 @@ run_user_task(Goal, Body) :-
           planner_failure(R, Undone),
           ( report_failure(R, Undone), Ok = failed )),
     (   Ok == true
-    ->  true
+    ->  motion_notify(task_done(Goal))
     ;   Ok == false
     ->  goal_text(Goal, T), report_failure(T, []), fail
     ;   fail
@@ -240,6 +240,23 @@ run_user_task(Goal, Body) :-
 report_failure(R, Undone) :-
     retractall(last_failure_(_)), assertz(last_failure_(R)),
     motion_notify(task_failed(R, Undone)).
+
+%!  subtask(+Kind, :Body) is semidet.
+%
+%   The boundary of a subtask inside a user task: the listeners hear
+%   subtask_started(Kind) before Body and subtask_ended(Kind, done) or
+%   subtask_ended(Kind, failed) after it (also when Body raises the
+%   task's failure, which then travels on).  Kind names the subtask as
+%   data (motion.pl has the list), so a listener such as the event
+%   memory (memory.pl) never reads report text.  Body runs once.
+:- meta_predicate subtask(+, 0).
+subtask(Kind, Body) :-
+    motion_notify(subtask_started(Kind)),
+    catch(( once(Body) -> Ok = done ; Ok = failed ), E, true),
+    (   nonvar(E)
+    ->  motion_notify(subtask_ended(Kind, failed)), throw(E)
+    ;   motion_notify(subtask_ended(Kind, Ok)), Ok == done
+    ).
 
 %!  run_steps(+Steps) is det.
 %
@@ -446,7 +463,9 @@ safe_z(S) :-
    ARM MOTION CMDS (Table 3-1)
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
-depart_(Dist) :-
+depart_(Dist) :- subtask(depart, depart_body(Dist)).
+
+depart_body(Dist) :-
     comment("PREDICATE: Depart", []),
     say("==Departing arm==", []),
     arm_point(p(X,Y,Z,_,_,_)),
@@ -461,7 +480,9 @@ depart_(Dist) :-
 %   Mode fetch: going to grip an object at Loc; place: putting the held
 %   object down at a task's destination (collisions are resolved here);
 %   auto: putting it at a spot the planner chose (stacks, NearBy).
-approach_(L, Mode) :-
+approach_(L, Mode) :- subtask(approach(L), approach_body(L, Mode)).
+
+approach_body(L, Mode) :-
     comment("PREDICATE: Approach Location", []),
     depart_(_),
     say("==Moving Above Drop Point==", []),
@@ -528,14 +549,17 @@ off_centre_supports(W0, H, L, Os) :-
 enforce_clear(L, H) :-
     offenders(L, H, Os),
     (   Os = [O|_]
-    ->  say("**** Collision Warning: ~w found at ~w ****", [O, L]),
-        say("Clearing ~w.", [L]),
-        correction("CORRECTION PREDICATE: Clear Space", []),
-        cw(W), world_object(W, H, _, Ori, Feat), box_at(Feat, Ori, L, Box),
-        with_reserved(Box, with_reserved(above(H), clear_space(L, H, 20))),
-        restore_gripper(H, L)
+    ->  subtask(clear_spot(L, H), clear_spot_(L, H, O))
     ;   true
     ).
+
+clear_spot_(L, H, O) :-
+    say("**** Collision Warning: ~w found at ~w ****", [O, L]),
+    say("Clearing ~w.", [L]),
+    correction("CORRECTION PREDICATE: Clear Space", []),
+    cw(W), world_object(W, H, _, Ori, Feat), box_at(Feat, Ori, L, Box),
+    with_reserved(Box, with_reserved(above(H), clear_space(L, H, 20))),
+    restore_gripper(H, L).
 
 clear_space(L, H, N) :-
     offenders(L, H, Os),
@@ -553,7 +577,9 @@ clear_space(L, H, N) :-
         clear_space(L, H, N1)
     ).
 
-restore_gripper(H, L) :-
+restore_gripper(H, L) :- subtask(restore(H, L), restore_gripper_(H, L)).
+
+restore_gripper_(H, L) :-
     say("---->Restoring previous gripper object<----", []),
     correction("CORRECTION PREDICATE: Restore Gripper Object", []),
     (   held(H)
@@ -648,7 +674,9 @@ free_spot(O, [X0,Y0|_], Spot) :-
    OBJECT tasks
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
-fetch_(O) :-
+fetch_(O) :- subtask(fetch(O), fetch_body(O)).
+
+fetch_body(O) :-
     comment("PREDICATE: Fetch ~w", [O]),
     must_exist(O),
     (   held(O)
@@ -666,7 +694,7 @@ fetch_(O) :-
 %   one object at a time; the offending object goes to the collide stack,
 %   or NearBy when Object itself stands in the collide stack.
 clear_top_of(O, Keep) :-
-    with_reserved(above(O), clear_top_of(O, Keep, 8)).
+    subtask(clear_top(O), with_reserved(above(O), clear_top_of(O, Keep, 8))).
 
 clear_top_of(O, Keep, N) :-
     cw(W), world_on_top_of(W, O, Tops0),
@@ -720,7 +748,9 @@ collide_base(W, C, T, Base) :-
     findall(Z-N, ( world_object(W, N, [_,_,Z], _, _), N \== T, in_footprint_of(W, C, N) ), Ps),
     keysort(Ps, [_-Base|_]).
 
-clear_gripper(For) :-
+clear_gripper(For) :- held(H), subtask(store(H, For), clear_gripper_(For)).
+
+clear_gripper_(For) :-
     correction("CORRECTION PREDICATE: Clear Gripper Of Object ~w", [For]),
     held(H), clear_stack(C),
     store_spot(H, Spot),
@@ -737,6 +767,9 @@ clear_gripper(For) :-
 %   Dest is dest([X,Y,Z]) or on(Other): "on Other" follows Other should
 %   clearing Object's top move it.
 fetchFromTo_(A, Dest, Purpose) :-
+    subtask(fetchFromTo(A, Dest), fetchFromTo_body(A, Dest, Purpose)).
+
+fetchFromTo_body(A, Dest, Purpose) :-
     dest_point(Dest, L0),
     say("SUB TASK: FETCH FROM TO. Fetching ~w and placing at ~w.", [A, L0]),
     comment("SUB TASK: Fetch ~w TO Location", [A]),
@@ -791,14 +824,18 @@ dest_column(Dest, A, box(X0,X1,Y0,Y1,Z,1000)) :-
 with_reserved(Box, G) :-
     setup_call_cleanup(asserta(reserved(Box), Ref), once(G), erase(Ref)).
 
-placeAt_(L, Purpose) :-
+placeAt_(L, Purpose) :- subtask(placeAt(L), placeAt_body(L, Purpose)).
+
+placeAt_body(L, Purpose) :-
     comment("PREDICATE: Place At Location", []),
     (   Purpose == auto -> Mode = auto ; Mode = place ),
     approach_(L, Mode),
     unGrip_,
     depart_(_).
 
-putOn_(A, B) :-
+putOn_(A, B) :- subtask(putOn(A, B), putOn_body(A, B)).
+
+putOn_body(A, B) :-
     say("SUB TASK: PUT ON. Put ~w on ~w.", [A, B]),
     comment("SUB TASK: Put ~w ON ~w", [A, B]),
     must_exist(A), must_exist(B), distinct(A, B),
@@ -811,7 +848,9 @@ putOn_(A, B) :-
         )
     ).
 
-mate_(A, B) :-
+mate_(A, B) :- subtask(mate(A, B), mate_body(A, B)).
+
+mate_body(A, B) :-
     say("SUB TASK: MATE. Mating ~w to ~w .", [A, B]),
     comment("SUB TASK: Mate ~w TO ~w", [A, B]),
     must_exist(A), must_exist(B), distinct(A, B),
@@ -822,7 +861,9 @@ mate_(A, B) :-
     ),
     twist_(Top).
 
-twist_(X) :-
+twist_(X) :- subtask(twist(X), twist_body(X)).
+
+twist_body(X) :-
     say("SUB TASK: TWIST. Twisting ~w.", [X]),
     comment("SUB TASK: Twist ~w", [X]),
     (   held(X)
@@ -845,7 +886,9 @@ twist_angle(D) :-
     arm_point(p(_,_,_,_,R,_)),
     (   R + 90 =< 180 -> D = 90 ; D = -90 ).
 
-fasten_(A, B) :-
+fasten_(A, B) :- subtask(fasten(A, B), fasten_body(A, B)).
+
+fasten_body(A, B) :-
     say("SUB TASK: FASTEN. Fastening ~w to ~w .", [A, B]),
     comment("SUB TASK: Fasten ~w TO ~w", [A, B]),
     must_exist(A), must_exist(B), distinct(A, B),
@@ -919,7 +962,9 @@ grip_ :-
     ;   cw(W1), world_set_held(W1, O, W2), set_world(W2)
     ).
 
-rotate_(D) :-
+rotate_(D) :- subtask(rotate(D), rotate_body(D)).
+
+rotate_body(D) :-
     comment("PREDICATE: Rotate Gripper", []),
     arm_point(p(X,Y,Z,P,R0,G)),
     R is R0 + D,
@@ -1439,6 +1484,8 @@ exitsys :-
 
 :- motion_add_listener(console, console:console_listener).
 :- motion_add_listener(miclog, miclog:miclog_listener).
+%   The event memory (memory.pl) registers itself as listener `memory`.
+:- use_module(memory, []).
 
 planner_start :-
     (   current_prolog_flag(rvg_embedded, true)
