@@ -19,7 +19,7 @@ PARTS := calc micc rvg-c
 
 .PHONY: all deps deps-fuzz deps-deb test suites run bench install install-dev \
         uninstall clean fuzz fuzz-long deb deb-test $(PARTS) \
-        $(addprefix suite-,static hygiene prolog $(PARTS) man install)
+        $(addprefix suite-,static hygiene prolog $(PARTS) man install dialogue)
 
 all: $(PARTS)
 
@@ -65,7 +65,7 @@ test:
 	else echo "make test: FAILED (see the suites marked FAILED above)"; exit 1; fi
 
 # Longest first, so that two at a time finish together.
-suites: $(addprefix suite-,rvg-c prolog micc calc man install hygiene static)
+suites: $(addprefix suite-,rvg-c prolog micc calc man install dialogue hygiene static)
 
 # One suite: run it, then check /dev/null, naming the suite.
 define suite
@@ -85,6 +85,10 @@ $(addprefix suite-,$(PARTS)):
 	$(call suite,$(@:suite-%=%),$(MAKE) --no-print-directory -C $(@:suite-%=%) test)
 suite-man:
 	$(call suite,man pages,sh tests/man.sh)
+# The dialogues (tests/dialogue/): SHRDLU's 44 turns on tests/worlds/shrdlu.pl
+# ("N/44 turns pass"), and the event memory's own questions.
+suite-dialogue:
+	$(call suite,dialogues (tests/dialogue),sh tests/dialogue/run.sh tests/dialogue/shrdlu.txt && sh tests/dialogue/run.sh tests/dialogue/memory.txt)
 suite-install:
 	$(call suite,staged install,sh tests/install.sh)
 

@@ -18,44 +18,44 @@ macros_cat
   #AND    ANDNP ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q ANDCL
 entries
 % ---- verbs: attr task is what Interpret maps to a planner goal
-e stack       cat VERB #NOUN morph verb morph noun attr task stack attr kind stack
-e call        cat VERB attr task name
+e stack       cat ATTACH_Q VING VERB #NOUN morph verb morph noun attr task stack attr kind stack
+e call        cat ATTACH_Q VING VERB attr task name
 e name        cat VERB attr task name
-e build       cat VERB attr task build
+e build       cat ATTACH_Q VING VERB attr task build
 e make        cat VERB attr task build
 e pile        cat VERB #NOUN morph verb morph noun attr task stack attr kind stack
-e assemble    cat VERB morph verb attr task assemble
-e put         cat VERB morph verb attr task put
-e place       cat VERB morph verb attr task put
-e set         cat VERB morph verb attr task set
-e move        cat VERB morph verb attr task move
-e bring       cat VERB morph verb attr task move
-e carry       cat VERB morph verb attr task move
-e fetch       cat VERB morph verb attr task fetch
-e get         cat VERB morph verb attr task fetch
-e grab        cat VERB morph verb attr task fetch
-e take        cat VERB morph verb attr task fetch
-e pick        cat VERB morph verb attr task fetch
-e lift        cat VERB morph verb attr task fetch
+e assemble    cat ATTACH_Q VING VERB morph verb attr task assemble
+e put         cat ATTACH_Q VING VERB morph verb attr task put
+e place       cat ATTACH_Q VING VERB morph verb attr task put
+e set         cat ATTACH_Q VING VERB morph verb attr task set
+e move        cat ATTACH_Q VING VERB morph verb attr task move
+e bring       cat ATTACH_Q VING VERB morph verb attr task move
+e carry       cat ATTACH_Q VING VERB morph verb attr task move
+e fetch       cat ATTACH_Q VING VERB morph verb attr task fetch
+e get         cat ATTACH_Q VING VERB morph verb attr task fetch
+e grab        cat ATTACH_Q VING VERB morph verb attr task fetch
+e take        cat ATTACH_Q VING VERB morph verb attr task fetch
+e pick        cat ATTACH_Q VING VERB morph verb attr task fetch
+e lift        cat ATTACH_Q VING VERB morph verb attr task fetch
 e hold        cat ATTACH_Q VING VERB morph verb attr task fetch
-e approach    cat VERB morph verb attr task approach
+e approach    cat ATTACH_Q VING VERB morph verb attr task approach
 e go          cat ATTACH_OBJ PRT VERB attr task approach
 e depart      cat VERB morph verb attr task depart
 e raise       cat VERB morph verb attr task depart
 e retract     cat VERB morph verb attr task depart
-e rotate      cat VERB morph verb attr task rotate
-e turn        cat VERB morph verb attr task rotate
+e rotate      cat ATTACH_Q VING VERB morph verb attr task rotate
+e turn        cat ATTACH_Q VING VERB morph verb attr task rotate
 e twist       cat VERB morph verb attr task rotate
-e open        cat VERB morph verb attr task open
-e close       cat VERB morph verb attr task close
-e grip        cat VERB morph verb attr task grip
-e grasp       cat VERB morph verb attr task grip
-e release     cat VERB morph verb attr task release
-e drop        cat VERB morph verb attr task release
+e open        cat ATTACH_Q VING VERB morph verb attr task open
+e close       cat ATTACH_Q VING VERB morph verb attr task close
+e grip        cat ATTACH_Q VING VERB morph verb attr task grip
+e grasp       cat ATTACH_Q VING VERB morph verb attr task grip
+e release     cat ATTACH_Q VING VERB morph verb attr task release
+e drop        cat ATTACH_Q VING VERB morph verb attr task release
 e let         cat VERB attr task release
-e remove      cat VERB morph verb attr task remove
+e remove      cat ATTACH_Q VING VERB morph verb attr task remove
 e delete      cat VERB morph verb attr task remove
-e insert      cat VERB morph verb attr task insert
+e insert      cat ATTACH_Q VING VERB morph verb attr task insert
 e add         cat VERB morph verb attr task insert
 e create      cat VERB morph verb attr task insert
 e save        cat VERB morph verb attr task save
@@ -73,9 +73,9 @@ e describe    cat VERB morph verb attr task show
 e help        cat VERB attr task help
 e connect     cat VERB morph verb attr task connect
 e disconnect  cat VERB morph verb attr task disconnect
-e mate        cat VERB morph verb attr task mate
+e mate        cat ATTACH_Q VING VERB morph verb attr task mate
 e screw       cat VERB morph verb attr task mate
-e fasten      cat VERB morph verb attr task fasten
+e fasten      cat ATTACH_Q VING VERB morph verb attr task fasten
 e glue        cat VERB morph verb attr task fasten
 e weld        cat VERB morph verb attr task fasten
 e initialize  cat VERB morph verb attr task initialize
@@ -85,9 +85,27 @@ e quit        cat VERB attr task quit
 e exit        cat VERB attr task quit
 e bye         cat VERB attr task quit
 e stop        cat VERB morph verb attr task stop
+% ---- the past (event memory): verbs of questions about what was done,
+% and undo.  VING before VERB: after "did you" the verb is a question's
+% (robot.syn's VING); at the start of a clause it is a command's.
+e undo        cat VERB attr task undo
+e touch       cat ATTACH_Q VING morph verb attr task touch
+e clear       cat ATTACH_Q VING VERB morph verb attr task clear
+e doing       cat ATTACH_Q VING attr task do
+e done        cat ATTACH_Q VING attr task do
+e did         cat QCOP #A COP attr q did attr tense past
+e had         cat QCOP #A COP attr q had attr tense past
+e was         cat QCOP #A COP RELCOP attr q was attr tense past
+e were        cat QCOP #A COP RELCOP attr q was attr tense past
+e why         cat WHY attr q why
+e when        cat WHY attr q when
+e before      cat SUB #A attr sub before
+e after       cat SUB #A attr sub after
+e while       cat SUB #A attr sub while
+e you         cat NP PRON attr pron you
+e back        cat ATTACH_OBJ PRT ATTACH_Q QPRT attr prt back
 e do          cat QCOP ATTACH_Q COP attr q is
 e do_not      cat NOT
-e did         cat QCOP ATTACH_Q COP attr q is
 e not         cat NOT ATTACH_Q NOTP
 e dont        cat NOT
 e please      cat POLITE
@@ -111,8 +129,8 @@ e good_morning cat SOCIAL attr social hello
 e good_afternoon cat SOCIAL attr social hello
 e good_evening cat SOCIAL attr social hello
 % ---- particles
-e up          cat ATTACH_OBJ PRT attr prt up
-e down        cat ATTACH_OBJ PRT attr prt down
+e up          cat ATTACH_OBJ PRT ATTACH_Q QPRT attr prt up
+e down        cat ATTACH_OBJ PRT ATTACH_Q QPRT attr prt down
 % ---- nouns (stems)
 e part        cat #NOUN morph noun sem -arm..table attr kind part
 e block       cat #NOUN morph noun sem -arm..table attr kind part
@@ -122,6 +140,9 @@ e piece       cat #NOUN morph noun sem -arm..table attr kind part
 e one         cat #NOUN morph noun sem -arm..table attr kind part
 e cube        cat #NOUN morph noun sem -arm..table +cube -block attr kind part attr shape cube
 e brick       cat #NOUN morph noun sem -arm..table -cube +block attr kind part attr shape block
+% SHRDLU's shapes (tests/worlds/shrdlu.pl): a part's shape attribute
+e pyramid     cat #NOUN morph noun sem -arm..table -cube -block attr kind part attr shape pyramid
+e box         cat #NOUN morph noun sem -arm..table -cube -block attr kind part attr shape box
 e arm         cat #NOUN morph noun sem -red..thing +arm -gripper -table attr kind arm
 e gripper     cat #NOUN morph noun sem -red..arm +gripper -table attr kind gripper
 e hand        cat #NOUN morph noun sem -red..arm +gripper -table attr kind gripper
@@ -332,10 +353,15 @@ e who         cat RELC #A
 % ---- question words and the copula
 e what        cat WHAT WHDET attr q what
 e where       cat WHAT attr q where
-e how         cat WHDET attr q how
+e how         cat WHAT WHDET attr q how
 e is          cat QCOP #A COP RELCOP attr q is
 e are         cat QCOP #A COP RELCOP attr q is
 e does        cat QCOP #A COP attr q is
+% ---- second entries for the past (event memory): "did you do that?"
+% The first entries (do: NOT, that: RELC) stay first, so every older
+% sentence reads as before.
+e do          cat ATTACH_Q VING morph verb attr task do
+e that        cat NP PRON attr pron that
 % ---- the end
 e .           cat #END
 e ?           cat #END

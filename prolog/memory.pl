@@ -89,6 +89,7 @@ memory_reset :-
     retractall(request_order_(_)),
     nb_setval(memory_open, []),
     nb_setval(memory_seq, 0),
+    nb_setval(memory_count, 0),
     nb_setval(memory_world, none).
 
 %!  memory_limit(-N) is det.  How many requests are kept.
@@ -188,6 +189,7 @@ begin_request(R, S) :-
     assertz(base_(R, S, W)),
     nb_setval(memory_world, W),
     assertz(request_order_(R)),
+    state(memory_count, C0), C is C0 + 1, nb_setval(memory_count, C),
     trim.
 
 end_task(St, S, Open0, Open) :-
@@ -227,13 +229,18 @@ keep_node(request(_, _, _), Id) :- !, node_(_, Id, _, _, _, _), !.
 keep_node(task(_), _) :- !.
 keep_node(_, Id) :- node_(_, Id, _, _, _, _), !.
 
+%   The number of requests kept is counted in memory_count, so keeping
+%   the bound costs nothing while under it.
 trim :-
     memory_limit(N),
-    aggregate_all(count, request_order_(_), C),
+    state(memory_count, C),
     (   C > N, request_order_(R) -> drop_request(R), trim ; true ).
 
 drop_request(R) :-
-    retractall(request_order_(R)),
+    (   retract(request_order_(R))
+    ->  state(memory_count, C0), C is C0 - 1, nb_setval(memory_count, C)
+    ;   true
+    ),
     forall(node_(Id, _, R, _, _, _), retractall(status_(Id, _))),
     retractall(node_(_, _, R, _, _, _)),
     retractall(base_(R, _, _)),

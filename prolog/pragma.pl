@@ -74,6 +74,7 @@
 :- use_module(ask).
 :- use_module(planner).
 :- use_module(relations).
+:- use_module(memory).
 
 :- meta_predicate pragma_set_line_reader(2).
 
@@ -165,10 +166,13 @@ reset_world(W) :-
     ;   W = W0
     ).
 
-%!  pragma_reset is det.  The start world again, and "it" forgotten.
+%!  pragma_reset is det.  The start world again, and "it" forgotten, and
+%   what was done (the event memory: rvg --reset starts every sentence
+%   afresh).
 pragma_reset :-
     ( reset_world(W) -> set_world(W) ; true ),
     retractall(planner:motionCommand(_,_,_)),
+    memory_reset, retractall(event_focus_(_)),
     pragma_reset_discourse.
 
 %!  pragma_reset_discourse is det.  Forget what "it" was.
@@ -217,13 +221,20 @@ clause_items([frame(Role, Ws)|Fs], Q0, Items) :-
     clause_items(Fs, Q, Rest).
 
 frame_items_(act, Ws, true, true, Is) :- !,
-    (   Ws = [w(_, Stem, _, _, _)|_] -> Is = [ving(Stem)] ; Is = [] ).
+    (   Ws = [w(_, Stem, _, _, _)|Ws1]
+    ->  findall(prt(P), ( member(W, Ws1), W = w(_,_,_,'QPRT',_), word_attr(W, prt, P) ), Ps),
+        Is = [ving(Stem)|Ps]
+    ;   Is = []
+    ).
+frame_items_(sub, [W|_], Q, Q, [sub(C)]) :- !,        % "before you ...": the past
+    ( word_attr(W, sub, C) -> true ; C = before ).
 frame_items_(act, Ws, Q, Q, Is) :- !,
     foldl(act_word, Ws, Is, []).
 frame_items_(q, Ws, _, true, [q(QW)|Is]) :- !,
     (   Ws = [W0|Rest], word_attr(W0, q, QW0) -> QW = QW0 ; QW = what, Rest = Ws ),
     exclude([w(_,_,_,P,_)]>>memberchk(P, ['COP', 'ATTACH_Q']), Rest, NPWs),
-    (   member(w(_,_,_,'NOUN',_), NPWs) -> Is = [qnp(NPWs)] ; Is = [] ).
+    (   member(w(_,_,_,'NOUN',_), NPWs) -> Is0 = [qnp(NPWs)] ; Is0 = [] ),
+    (   member(W1, Ws), word_attr(W1, tense, past) -> Is = [past|Is0] ; Is = Is0 ).
 frame_items_(np, Ws, Q, Q, Is) :- !, prt_items(Ws, Ps), Is = [np(Ws)|Ps].
 frame_items_(pp, [W|_], Q, Q, [prep(P)]) :- !,
     ( word_attr(W, prep, P0) -> true ; P0 = at ),
@@ -655,7 +666,11 @@ ref_one(which(T, Ns), _, ask(which(T, Ns))).
 %     quit
 %   D is D0 with "it" moved to the clause's focus.
 interpret(Clause, W, D0, D, Outcome) :-
-    (   clause_form(Clause, Forms)
+    (   odd_question(Clause, T)
+    ->  D1 = D0, Outcome1 = error(T)
+    ;   past_clause(Clause, W, D0, D1, Outcome1)       % questions about the past, undo
+    ->  true
+    ;   clause_form(Clause, Forms)
     ->  once(interpret_forms(Forms, W, D0, D1, Outcome1))
     ;   D1 = D0, Outcome1 = error('I don''t understand.')
     ),
@@ -806,6 +821,11 @@ pp_with(PPs, Preps, pp(P, O)) :- member(pp(P, O), PPs), memberchk(P, Preps), !.
 
 %!  command(+Task, +Verb, +Prts, +Neg, +Args, +W, +D, -Outcome, -Focus)
 command(quit, _, _, _, _, _, _, quit, keep) :- !.
+command(thanks, _, _, _, Args, _, _, Out, keep) :- !,
+    (   objects(Args, NPs), ( NPs == [] ; NPs = [NP], np_prop(NP, pron(you)) )
+    ->  Out = answer('You''re welcome!')
+    ;   Out = error('I don''t understand.')
+    ).
 command(help, _, _, _, Args, _, _, goals([english_help(Topic)]), keep) :- !,
     (   first_object(Args, NP), np_kind(NP, prolog) -> Topic = prolog
     ;   Topic = english
@@ -1753,6 +1773,475 @@ article(Words, A) :-
     sub_atom(Words, 0, 1, _, C), ( memberchk(C, [a,e,i,o,u]) -> A = an ; A = a ).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   The past: questions about what the arm did, and undo (memory.pl)
+
+   A clause is about the past when its question is "why" or "when", when
+   it has "did", "had", "was" or "were", or a time clause ("before you
+   ..."), or when it is "undo ..." or "put ... back".  Its noun phrases
+   are denoted now (part names do not change); the answer is computed
+   when the line is performed, after the clauses before it have been
+   done, so "pick up part2. why did you pick up part2?" on one line
+   answers about the pick-up just made.  The event "that" and "it" mean
+   (with "do"), and the elliptic "why?", is the event the last answer was
+   about (event_focus_/1): after "why did you move part3?" -- "To clear
+   the top of part2." it is the clearing, so "why did you do that?"
+   walks up the goal tree.  After a request is performed it is that
+   request.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+:- dynamic event_focus_/1.
+
+set_event_focus(N) :- retractall(event_focus_(_)), assertz(event_focus_(N)).
+
+%   Questions Pragma cannot read yet and must not answer as if it could:
+%   a particle with no verb ("is part1 up?"), and "on top of" in a
+%   question, which SHRDLU asked back about (directly on, or anywhere
+%   above?); until that question back exists it is refused.
+odd_question(Clause, T) :-
+    memberchk(frame(q, _), Clause),
+    (   member(frame(_, Ws), Clause), member(w(_,_,_,'QPRT',_), Ws),
+        \+ ( member(frame(act, AWs), Clause), member(w(_,_,_,'VING',_), AWs) )
+    ->  T = 'I don''t understand the question.'
+    ;   member(frame(_, Ws), Clause), member(w(on_top_of,_,_,_,_), Ws)
+    ->  T = 'I''m not sure what you mean by "on top of": directly on, or anywhere above? Please ask with "on".'
+    ).
+
+%   past_clause(+Clause, +W, +D0, -D, -Outcome) is semidet.
+past_clause(Clause, W, D0, D, Out) :-
+    clause_items(Clause, Items0),
+    exclude(==(neg), Items0, Items),
+    past_items(Items),
+    (   catch(past_form(Items, W, D0, Out0, Focus), stop(Out1), ( Out0 = Out1, Focus = keep ))
+    ->  (   Out0 = ask(create(N)) -> format(atom(T), "There is no ~w in the world.", [N]), Out = error(T)
+        ;   Out0 = ask(_) -> Out = error('Which part do you mean? Please name it.')
+        ;   Out = Out0
+        )
+    ;   Out = error('I don''t understand that question about what I did.'), Focus = keep
+    ),
+    focus_discourse(Out, Focus, D0, D).
+
+past_items(Items) :-
+    (   memberchk(past, Items) -> true
+    ;   member(sub(_), Items) -> true
+    ;   Items = [q(Q)|_], memberchk(Q, [why, when]) -> true
+    ;   memberchk(verb(undo, _), Items) -> true
+    ;   memberchk(verb(T, _), Items), memberchk(T, [put, move, set]), memberchk(prt(back), Items)
+    ).
+
+%   The shapes of the clauses about the past.
+past_form([verb(undo, _)|_], W, _, Out, keep) :- !,
+    undo_outcome(last, W, Out).
+past_form(Items, W, D, Out, Focus) :-
+    memberchk(prt(back), Items), memberchk(verb(_, _), Items), !,
+    (   member(np(Ws), Items), np_words(Ws, NP), np_is_part(NP),
+        \+ np_prop(NP, pron(them)), \+ np_prop(NP, plural)
+    ->  part(W, D, NP, P), undo_outcome(part(P), W, Out), Focus = P
+    ;   undo_outcome(last, W, Out), Focus = keep
+    ).
+past_form([q(why)], _, _, answer(recall(why(focus))), keep) :- !.
+past_form([q(Q), past, np(You)|Rest], W, D, answer(recall(F)), Focus) :-
+    you(You), !,
+    phrase(past_event(W, D, E, Focus0), Rest, Rest1),
+    past_question(Q, E, Rest1, W, D, F, Focus0, Focus).
+past_form([q(how), past, qnp(QWs), np(You)|Rest], W, D, answer(recall(count_touched(E))), keep) :-
+    you(You), np_words(QWs, _), !,
+    phrase(([ving(touch)], [sub(while)], [np(You2)], { you(You2) }, past_event(W, D, E, _)), Rest, []).
+past_form([q(what), past, np(You), ving(S)|_], _, _, _, _) :-     % "what did you do with part1?"
+    you(You), do_stem(S), !,
+    refuse('I can say what I did ("what did you do?"), not what I did with one part; ask "why did you move part1?".').
+past_form([q(what), past, prep(on), np(Ws), sub(Sub), np(You)|Rest], W, D, answer(recall(past_on(P, Sub, E))), P) :-
+    you(You), !,
+    np_words(Ws, NP), part(W, D, NP, P),
+    phrase(past_event(W, d(P, []), E, _), Rest, []).
+
+you(Ws) :- member(w(_,_,_,'PRON',As), Ws), memberchk(pron-you, As), !.
+
+%   past_question(+Q, +Event, +Rest, +W, +D, -Form, +Focus0, -Focus)
+past_question(why, E, [], _, _, why(E), F, F) :- !.
+past_question(when, E, [], _, _, when(E), F, F) :- !.
+past_question(how, E, [], _, _, how(E), F, F) :- !.
+past_question(what, do, [], _, _, what(last), _, keep) :- !.
+past_question(what, focus, [], _, _, what(last), _, keep) :- !.
+past_question(what, do, [sub(before), np(Ws)], _, _, what(before), _, keep) :-
+    np_words(Ws, NP), np_prop(NP, pron(P)), memberchk(P, [that, it]), !.
+past_question(did, E, [], _, _, did(E), F, F) :- !.
+past_question(had, E, [sub(Sub), np(You)|Rest], W, D, had(E, Sub, E2), F, F) :-
+    you(You), phrase(past_event(W, D, E2, _), Rest, []), !.
+
+%   past_event(+W, +D, -Event, -Focus): the verb and its arguments.
+%   Event is ev(Verb, Parts, Dest) or focus ("do that", "do it", "do").
+past_event(_, _, focus, keep) --> [ving(S)], { do_stem(S) }, [np(Ws)], { np_words(Ws, NP), np_prop(NP, pron(_)) }, !.
+past_event(_, _, do, keep) --> [ving(S)], { do_stem(S) }, !.
+past_event(W, D, ev(V, Ps, Dest), Focus) -->
+    [ving(Stem)], prts(_),
+    { event_verb(Stem, V) },
+    event_objects(W, D, Ps0),
+    event_dest(W, D, Dest0),
+    more_pps(W, D, Ons),
+    {   V == stack, Dest0 = on(B)           % "stack A on B on C": every part
+    ->  append([Ps0, [B], Ons], Ps), Dest = none
+    ;   Ps = Ps0, Dest = Dest0
+    },
+    { Ps = [P|_] -> Focus = P ; Focus = keep }.
+
+do_stem(do).
+do_stem(doing).
+do_stem(done).
+
+prts([P|Ps]) --> [prt(P)], !, prts(Ps).
+prts([]) --> [].
+
+event_objects(W, D, Ps) --> [np(Ws)], !, { np_words(Ws, NP), event_part(W, D, NP, Ps) }.
+event_objects(_, _, []) --> [].
+
+event_dest(W, D, on(B)) --> [prep(P)], { memberchk(P, [on, to]) }, [np(Ws)], !,
+    { np_words(Ws, NP), part(W, D, NP, B) }.
+event_dest(_, _, none) --> [].
+
+%   "stack part1 on part2 on part3": the parts after the first only
+%   narrow nothing (a stack is found by any part in it).
+more_pps(W, D, [B|Bs]) --> [prep(on), np(Ws)], !,
+    { np_words(Ws, NP), part(W, D, NP, B) }, more_pps(W, D, Bs).
+more_pps(W, D, Bs) --> [prep(_), np(_)], !, more_pps(W, D, Bs).
+more_pps(W, D, Bs) --> [prep(_), loc(_)], !, more_pps(W, D, Bs).
+more_pps(_, _, []) --> [].
+
+event_part(W, D, NP, [P]) :- part(W, D, NP, P).
+
+%   The verbs of events, by stem, to the kind of thing done.
+event_verb(S, pickup) :- memberchk(S, [pick, fetch, get, grab, take, lift, grasp, grip, hold]), !.
+event_verb(S, move) :- memberchk(S, [move, carry, bring]), !.
+event_verb(S, put) :- memberchk(S, [put, place, set]), !.
+event_verb(stack, stack) :- !.
+event_verb(S, drop) :- memberchk(S, [drop, release]), !.
+event_verb(touch, touch) :- !.
+event_verb(clear, clear) :- !.
+event_verb(S, other(S)).
+
+/* The answers, at perform time. */
+
+%!  recall_text(+Form, -Text) is det.
+recall_text(Form, Text) :-
+    (   catch(recall(Form, Text0), stop(T), Text0 = T) -> Text = Text0
+    ;   Text = 'I don''t remember that.'
+    ).
+
+recall(what(last), T) :- !,
+    (   memory_requests(Rs), last(Rs, R)
+    ->  set_event_focus(R), request_past(R, P), format(atom(T), "I ~w.", [P])
+    ;   T = 'I have not done anything yet.'
+    ).
+recall(what(before), T) :- !,
+    focus_node(N), memory_request_of(N, R), memory_requests(Rs),
+    (   nextto(R0, R, Rs)
+    ->  set_event_focus(R0), request_past(R0, P), format(atom(T), "Before that, I ~w.", [P])
+    ;   T = 'Nothing before that.'
+    ).
+recall(why(E), T) :- !,
+    event_node(E, N),
+    (   purpose(N, P)
+    ->  set_event_focus(P), purpose_text(P, T)
+    ;   T = 'Because you asked me to.'
+    ).
+recall(when(E), T) :- !,
+    event_node(E, N), set_event_focus(N),
+    memory_request_of(N, R),
+    (   task_ancestor(N, A)
+    ->  phrase_of(A, gerund, G), format(atom(T), "While I was ~w.", [G])
+    ;   memory_requests(Rs), nextto(R, R1, Rs)
+    ->  request_past(R1, P), format(atom(T), "Before I ~w.", [P])
+    ;   memory_requests(Rs), nextto(R0, R, Rs)
+    ->  request_past(R0, P), format(atom(T), "After I ~w.", [P])
+    ;   T = 'When you asked me to.'
+    ).
+recall(how(E), T) :- !,
+    event_node(E, N0), set_event_focus(N0),
+    single_task(N0, N),
+    steps(N, Ss),
+    (   Ss == []
+    ->  T = 'I did not have to do anything: it was already done.'
+    ;   maplist([S, G]>>phrase_of(S, gerund, G), Ss, Gs),
+        atomic_list_concat(Gs, '; then ', GT),
+        format(atom(T), "By ~w.", [GT])
+    ).
+recall(did(E), T) :- !,
+    (   catch(event_node(E, N), stop(_), fail)
+    ->  set_event_focus(N), T = 'Yes.'
+    ;   E = ev(V, Ps, Dest), never_text(V, Ps, Dest, NT), format(atom(T), "No, ~w", [NT])
+    ).
+recall(had(E, Sub, E2), T) :- !,
+    event_node(E2, N2), memory_span(N2, S2, End2),
+    (   Sub == after -> Lim = End2 ; Lim = S2 ),
+    (   event_nodes(E, Ns), member(N, Ns), memory_span(N, S, _),
+        ( Sub == after -> S > Lim ; S < Lim )
+    ->  set_event_focus(N), T = 'Yes.'
+    ;   T = 'No.'
+    ).
+recall(count_touched(E), T) :- !,
+    event_node(E, N), memory_touched(N, Ps),
+    count_text(Ps, T).
+recall(past_on(P, Sub, E), T) :- !,
+    event_node(E, N),
+    (   Sub == after -> memory_world_after(N, W) ; memory_world_before(N, W) ),
+    findall(O, ( world_object(W, O, _, _, _), rel_holds(W, on, O, P) ), Os),
+    (   Os == [] -> T = 'Nothing.' ; names_text(Os, ' and ', OT), format(atom(T), "~w.", [OT]) ).
+
+%   "Three of them: part1, part2 and part3."
+count_text([], 'None.') :- !.
+count_text(Ps, T) :-
+    length(Ps, N), names_text(Ps, ' and ', PT),
+    (   number_word(N, NW) -> true ; format(atom(NW), "~d", [N]) ),
+    (   N =:= 1 -> format(atom(T), "~w: ~w.", [NW, PT])
+    ;   format(atom(T), "~w of them: ~w.", [NW, PT])
+    ).
+
+number_word(N, W) :- nth1(N, ['One','Two','Three','Four','Five','Six','Seven','Eight','Nine','Ten'], W).
+
+focus_node(N) :-
+    (   event_focus_(N0), memory_node(N0, _) -> N = N0
+    ;   memory_requests(Rs), last(Rs, N0) -> N = N0
+    ;   stop('I have not done anything yet.')
+    ).
+
+%   event_node(+Event, -Node): the node an event phrase means -- the most
+%   recent of the outermost nodes that match -- or stop with the failed
+%   presupposition said plainly.
+event_node(focus, N) :- !, focus_node(N).
+event_node(do, N) :- !, focus_node(N).
+event_node(E, N) :-
+    event_nodes(E, Ns),
+    (   last(Ns, N0) -> N = N0
+    ;   E = ev(V, Ps, Dest), never_text(V, Ps, Dest, T), stop(T)
+    ).
+
+%   Every outermost matching node, in time order.
+event_nodes(ev(V, Ps, Dest), Ns) :-
+    memory_nodes(All),
+    include([N]>>( node_matches(V, Ps, Dest, N),
+                   \+ ( memory_ancestor(N, A), node_matches(V, Ps, Dest, A) ) ), All, Ns).
+
+node_matches(V, Ps, Dest, N) :-
+    memory_node(N, K0),
+    ( K0 = task(K) -> true ; K = K0 ),
+    kind_matches(V, K, Ps, Dest, N).
+
+kind_matches(pickup, fetch(P), [P], none, _).
+kind_matches(move, K, [P], Dest, N) :-
+    memberchk(K, [fetchFromTo(P, _), putOn(P, _), placeAt(_)]),
+    moved_part(N, K, P),
+    ( Dest == none -> true ; Dest = on(B), memory_world_after(N, W), world_rests_on(W, P, B) ).
+kind_matches(put, K, Ps, Dest, N) :- kind_matches(move, K, Ps, Dest, N).
+kind_matches(stack, stack(A, B, C, _), Ps, _, _) :-
+    (   Ps = [_, _, _] -> Ps == [A, B, C]
+    ;   forall(member(P, Ps), memberchk(P, [A, B, C]))
+    ).
+kind_matches(drop, unGrip, [P], _, N) :-
+    memory_parent(N, R), memory_node(R, request(_, _, _)),
+    memory_world_before(N, W), world_held(W, P).
+kind_matches(touch, fetch(P), [P], _, _).
+kind_matches(clear, clear_top(P), [P], _, _).
+
+moved_part(_, fetchFromTo(P, _), P).
+moved_part(_, putOn(P, _), P).
+moved_part(N, placeAt(_), P) :- memory_world_before(N, W), world_held(W, P).
+
+%   "I never dropped part2."
+never_text(V, Ps, Dest, T) :-
+    verb_past(V, VP),
+    (   Ps = [P|Ons]
+    ->  maplist([X, Y]>>format(atom(Y), " on ~w", [X]), Ons, OTs),
+        atomic_list_concat([' ', P|OTs], O)
+    ;   O = ''
+    ),
+    (   Dest = on(B) -> format(atom(DT), " on ~w", [B]) ; DT = '' ),
+    (   V == pickup -> format(atom(T), "I never picked~w up~w.", [O, DT])
+    ;   format(atom(T), "I never ~w~w~w.", [VP, O, DT])
+    ).
+
+verb_past(pickup, picked).
+verb_past(move, moved).
+verb_past(put, put).
+verb_past(stack, stacked).
+verb_past(drop, dropped).
+verb_past(touch, touched).
+verb_past(clear, cleared).
+verb_past(other(S), T) :- atom_concat(S, ed, T).
+
+%   purpose(+Node, -Purpose): the goal Node was done for, skipping the
+%   nodes that are the same act said again (the fetchFromTo that does a
+%   putOn, the fetch that begins a restore, approach and depart inside a
+%   place); fails when the answer is "Because you asked me to."
+purpose(N, P) :-
+    memory_parent(N, P0),
+    memory_node(P0, K),
+    (   K = request(_, _, _) -> fail
+    ;   same_act(N, P0) -> purpose(P0, P)
+    ;   P = P0
+    ).
+
+same_act(N, P) :-
+    memory_node(N, KN), memory_node(P, KP0), ( KP0 = task(KP) -> true ; KP = KP0 ),
+    (   KN =@= KP                                   % a task and its own subtask
+    ;   KN = fetchFromTo(A, on(B)), KP = putOn(A, B)
+    ;   KN = fetchFromTo(A, _), KP = fetchFromTo(A, _)
+    ;   KN = putOn(A, B), KP = putOn(A, B)
+    ;   KN = motion(_)
+    ), !.
+
+purpose_text(P, T) :-
+    phrase_of(P, infinitive, I),
+    capitalise(I, I1),
+    format(atom(T), "To ~w.", [I1]).
+
+capitalise(T, T).
+
+task_ancestor(N, A) :-
+    memory_ancestor(N, A), memory_node(A, task(_)), !.
+
+single_task(N0, N) :-
+    (   memory_node(N0, request(_, _, _)), memory_children(N0, [T]) -> N = T ; N = N0 ).
+
+%   The steps of a node, for "how": its children, a child that is the
+%   same act said again replaced by its own steps.
+steps(N, Ss) :-
+    memory_children(N, Cs),
+    foldl([C, S0, S]>>( same_act(C, N), \+ memory_node(C, motion(_)) -> steps(C, CS), append(S0, CS, S)
+                      ; append(S0, [C], S) ), Cs, [], Ss).
+
+request_past(R, P) :-
+    memory_children(R, Ts),
+    maplist([T, X]>>phrase_of(T, past, X), Ts, Xs),
+    names_text(Xs, ' and then ', P).
+
+%   phrase_of(+Node, +Form, -Text): what a node did, as an infinitive
+%   ("put part1 on part2"), a gerund ("putting part1 on part2") or in the
+%   past ("put part1 on part2"), from the node's kind and its worlds.
+phrase_of(N, Form, T) :-
+    memory_node(N, K0),
+    (   K0 = task(K) -> true ; K = K0 ),
+    (   act_words(K, N, V, Rest) -> true ; goal_line(K, Rest), V = do ),
+    verb_form(V, Form, VF),
+    (   Rest == '' -> T = VF ; format(atom(T), "~w ~w", [VF, Rest]) ).
+
+act_words(stack(A, B, C, L), _, stack, R) :- list_text(L, LT), format(atom(R), "~w on ~w on ~w at ~w", [A, B, C, LT]).
+act_words(assemble(A, B, L), _, assemble, R) :- list_text(L, LT), format(atom(R), "~w and ~w at ~w", [A, B, LT]).
+act_words(putOn(A, B), _, put, R) :- format(atom(R), "~w on ~w", [A, B]).
+act_words(fetchFromTo(A, top_spot(_, _)), N, move, R) :- !, where_after(N, A, R).
+act_words(fetchFromTo(A, on(B)), _, put, R) :- !, format(atom(R), "~w on ~w", [A, B]).
+act_words(fetchFromTo(A, _), N, move, R) :- where_after(N, A, R).
+act_words(fetch(A), _, pick, R) :- format(atom(R), "up ~w", [A]).
+act_words(placeAt(L), N, put, R) :-
+    memory_world_before(N, W), world_held(W, H),
+    (   H == nothing -> list_text(L, LT), format(atom(R), "the arm down at ~w", [LT])
+    ;   memory_world_after(N, WA), world_rests_on(WA, H, B) -> format(atom(R), "~w down on ~w", [H, B])
+    ;   memory_world_after(N, WA), world_object(WA, H, LA, _, _) -> list_text(LA, LT), format(atom(R), "~w down at ~w", [H, LT])
+    ;   list_text(L, LT), format(atom(R), "~w down at ~w", [H, LT])
+    ).
+act_words(clear_top(O), _, clear, R) :- format(atom(R), "the top of ~w", [O]).
+act_words(store(H, For), _, put, R) :- format(atom(R), "~w out of the way to pick up ~w", [H, For]).
+act_words(clear_spot(L, H), _, clear, R) :- list_text(L, LT), format(atom(R), "~w for ~w", [LT, H]).
+act_words(restore(H, L), _, take, R) :- list_text(L, LT), format(atom(R), "~w back to ~w", [H, LT]).
+act_words(approach(L), _, move, R) :- list_text(L, LT), format(atom(R), "the arm to ~w", [LT]).
+act_words(depart, _, raise, 'the arm').
+act_words(rotate(D), _, turn, R) :- num_text(D, DT), format(atom(R), "the gripper ~w degrees", [DT]).
+act_words(mate(A, B), _, mate, R) :- format(atom(R), "~w with ~w", [A, B]).
+act_words(twist(A), _, twist, A).
+act_words(fasten(A, B), _, fasten, R) :- format(atom(R), "~w to ~w", [A, B]).
+act_words(moveArm(L), _, move, R) :- list_text(L, LT), format(atom(R), "the arm to ~w", [LT]).
+act_words(unGrip, _, open, 'the gripper').
+act_words(grip, _, close, 'the gripper').
+act_words(remove(A), _, remove, A).
+act_words(insert(A, L, _), _, insert, R) :- list_text(L, LT), format(atom(R), "~w at ~w", [A, LT]).
+act_words(speed(S), _, set, R) :- format(atom(R), "the speed to ~w", [S]).
+act_words(motion(moved(_, p(X,Y,Z,_,_,_), _)), _, move, R) :- list_text([X,Y,Z], LT), format(atom(R), "the arm to ~w", [LT]).
+act_words(motion(opened(_, _)), _, open, 'the gripper').
+act_words(motion(gripped(_, _, _)), _, close, 'the gripper').
+act_words(motion(rotated(D, _, _, _)), _, turn, R) :- num_text(D, DT), format(atom(R), "the gripper ~w degrees", [DT]).
+
+where_after(N, A, R) :-
+    memory_world_after(N, W),
+    (   world_rests_on(W, A, B) -> format(atom(R), "~w onto ~w", [A, B])
+    ;   world_object(W, A, L, _, _) -> list_text(L, LT), format(atom(R), "~w to ~w", [A, LT])
+    ;   R = A
+    ).
+
+verb_form(V, infinitive, V).
+verb_form(V, gerund, G) :- verb_forms(V, G, _).
+verb_form(V, past, P) :- verb_forms(V, _, P).
+
+verb_forms(stack, stacking, stacked).
+verb_forms(assemble, assembling, assembled).
+verb_forms(put, putting, put).
+verb_forms(move, moving, moved).
+verb_forms(pick, picking, picked).
+verb_forms(clear, clearing, cleared).
+verb_forms(take, taking, took).
+verb_forms(raise, raising, raised).
+verb_forms(turn, turning, turned).
+verb_forms(mate, mating, mated).
+verb_forms(twist, twisting, twisted).
+verb_forms(fasten, fastening, fastened).
+verb_forms(open, opening, opened).
+verb_forms(close, closing, closed).
+verb_forms(remove, removing, removed).
+verb_forms(insert, inserting, inserted).
+verb_forms(set, setting, set).
+verb_forms(do, doing, did).
+
+/* Undo: the motions that bring the parts back where a request found them. */
+
+%   undo_outcome(+What, +W, -Outcome): What is last (every part the last
+%   request moved) or part(P) (P, to where the last request that moved
+%   it found it).  The goals are rehearsed like any request's.
+undo_outcome(_, _, _) :-
+    nb_current(pragma_goals_before, true), !,
+    refuse('"undo that" and "put it back" go on a line of their own (I plan them from what was done before the line)').
+undo_outcome(What, W, Out) :-
+    memory_requests(Rs),
+    (   Rs == [] -> refuse('I have not done anything to undo.') ; true ),
+    (   What == last
+    ->  last(Rs, R), memory_world_before(R, WT0),
+        findall(P, ( world_object(W, P, L, _, _), world_object(WT0, P, L0, _, _), \+ same_point(L, L0) ), Ps0),
+        findall(P, ( world_object(WT0, P, _, _, _), \+ world_object(W, P, _, _, _) ), Gone)
+    ;   What = part(P1),
+        (   reverse(Rs, Rev), member(R, Rev), memory_world_before(R, WB), memory_world_after(R, WA),
+            world_object(WB, P1, L1, _, _), world_object(WA, P1, L2, _, _), \+ same_point(L1, L2)
+        ->  memory_world_before(R, WT0), Ps0 = [P1], Gone = []
+        ;   refuse('I never moved ~w.', [P1])
+        )
+    ),
+    (   Gone = [G|_] -> refuse('I cannot bring back ~w: it is no longer in the world.', [G]) ; true ),
+    (   Ps0 == [] -> refuse('Everything is already where it was; there is nothing to put back.') ; true ),
+    (   undo_order(Ps0, W, WT0, Order) -> true
+    ;   Ps0 = [P], world_object(WT0, P, L, _, _), list_text(L, LT),
+        world_rests_on(WT0, P, B), world_object(WT0, B, LB0, _, _),
+        \+ ( world_object(W, B, LB, _, _), same_point(LB, LB0) )
+    ->  refuse('I cannot put ~w back at ~w: it was on ~w, which is not there now.', [P, LT, B])
+    ;   Ps0 = [P], world_object(WT0, P, L, _, _), list_text(L, LT)
+    ->  refuse('I cannot put ~w back at ~w: something is in the way.', [P, LT])
+    ;   refuse('I cannot see an order in which to put them back one by one.')
+    ),
+    maplist([P-L, fetchFromTo(P, L)]>>true, Order, Gs),
+    maplist([P-L, X]>>( list_text(L, LT), format(atom(X), "~w back at ~w", [P, LT]) ), Order, Xs),
+    names_text(Xs, ' and ', XT),
+    format(atom(T), "I put ~w.", [XT]),
+    Out = seq([goals(Gs), answer(T)]).
+
+%   An order in which each part can go straight to its old place: nothing
+%   on it, its old support already back, its old spot free.
+undo_order([], _, _, []) :- !.
+undo_order(Ps, W, WT, [P-L|Order]) :-
+    select(P, Ps, Rest),
+    world_object(WT, P, L, _, _),
+    world_on_top_of(W, P, Tops), exclude(==(P), Tops, []),
+    (   world_rests_on(WT, P, B) -> \+ memberchk(B, Rest) ; true ),
+    ( world_held(W, P) -> world_set_held(W, nothing, W0) ; W0 = W ),
+    world_update_object(W0, P, [obj(N,_,O,F,A), obj(N,L,O,F,A)]>>true, W1),
+    \+ world_problem(W1, _),
+    !,
+    undo_order(Rest, W1, WT, Order).
+
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Goals of Pragma's own (not planner tasks)
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
@@ -1903,7 +2392,8 @@ line_(input(_, Tokens, parse(Frames)), failed) :-
     pragma_load_words,
     new_word_problem(Frames, Tokens, Msg), !,
     format("~w~n", [Msg]).
-line_(input(_, _, parse(Frames)), Status) :-
+line_(input(Text, _, parse(Frames)), Status) :-
+    nb_setval(pragma_line_text, Text),
     clauses(Frames, Cs),
     discourse(D0),
     request(Cs, D0, Status).
@@ -1931,8 +2421,12 @@ request(Cs, D0, Status) :-
 %   yes/no questions the rehearsal met (answered yes there).
 rehearse_clauses([], _, D, _, [], D, [], _).
 rehearse_clauses([C|Cs], W, D0, K, Steps, D, Qs, Mode) :-
+    ( K =:= 1 -> nb_setval(pragma_goals_before, false) ; true ),
     interpret_asking(C, W, D0, D1, Out),
-    outcome_steps(Out, K, Mode, Steps0, Qs0, Quit),
+    ( Out \= answer(_), Out \= quit -> nb_setval(pragma_goals_before, true) ; true ),
+    outcome_steps(Out, K, Mode, Steps00, Qs0, Quit),
+    clause_text(C, CT),
+    maplist(tag_step(CT), Steps00, Steps0),
     append(Steps0, Steps1, Steps),
     (   Quit == true
     ->  Steps1 = [], D = D1, Qs = Qs0
@@ -1941,6 +2435,15 @@ rehearse_clauses([C|Cs], W, D0, K, Steps, D, Qs, Mode) :-
         rehearse_clauses(Cs, W1, D1, K1, Steps1, D, Qs1, Mode),
         append(Qs0, Qs1, Qs)
     ).
+
+%   A step of planner goals carries the words of the clause it came from,
+%   for the event memory (request_started/3, memory.pl).
+tag_step(CT, step(Gs), step(Gs, CT)) :- !.
+tag_step(_, S, S).
+
+clause_text(C, T) :-
+    findall(Tok, ( member(frame(R, Ws), C), R \== end, member(w(Tok, _, _, _, _), Ws) ), Toks),
+    atomic_list_concat(Toks, ' ', T).
 
 outcome_steps(quit, _, _, [quit], [], true).
 outcome_steps(error(T), K, _, _, _, _) :-
@@ -2176,18 +2679,31 @@ perform_steps(Steps, Answers, Status) :-
 
 perform_steps_([], _, ok).
 perform_steps_([quit|_], _, quit) :- !, format("Goodbye.~n").
-perform_steps_([say(T)|Ss], Done, St) :- !,
+perform_steps_([say(T0)|Ss], Done, St) :- !,
+    ( T0 = recall(F) -> recall_text(F, T) ; T = T0 ),     % about the past: now
     ( option(goals, true) -> format("answer: ~w~n", [T]) ; format("~w~n", [T]) ),
     perform_steps_(Ss, Done, St).
+perform_steps_([step(Gs, CT)|Ss], Done, St) :- !,
+    (   include(counts_as_request, Gs, [_|_])
+    ->  ( nb_current(pragma_line_text, Line) -> true ; Line = CT ),
+        motion_notify(request_started(Line, CT, Gs)),
+        (   perform_goals(Gs, Done, Done1) -> Ok = ok ; Ok = failed ),
+        motion_notify(request_ended(Ok)),
+        retractall(event_focus_(_))               % "that" is now this request
+    ;   (   perform_goals(Gs, Done, Done1) -> Ok = ok ; Ok = failed )
+    ),
+    step_done(Ok, Ss, Done1, St).
 perform_steps_([step(Gs)|Ss], Done, St) :-
-    (   perform_goals(Gs, Done, Done1)
-    ->  (   Ss == [], Done1 > 0, option(goals, false), option(quiet, false)
-        ->  format("OK.~n")
-        ;   true
-        ),
-        perform_steps_(Ss, Done1, St)
-    ;   St = failed
-    ).
+    (   perform_goals(Gs, Done, Done1) -> Ok = ok ; Ok = failed ),
+    step_done(Ok, Ss, Done1, St).
+
+step_done(failed, _, _, failed).
+step_done(ok, Ss, Done1, St) :-
+    (   Ss == [], Done1 > 0, option(goals, false), option(quiet, false)
+    ->  format("OK.~n")
+    ;   true
+    ),
+    perform_steps_(Ss, Done1, St).
 
 perform_goals([], D, D).
 perform_goals([G|Gs], D0, D) :-
@@ -2216,6 +2732,9 @@ perform_goals([G|Gs], D0, D) :-
     ).
 
 counts_as_action(G) :- \+ pragma_goal(G), \+ G = world, \+ G = world(_).
+
+%   A goal that makes a clause a request the event memory keeps.
+counts_as_request(G) :- counts_as_action(G), \+ no_rehearsal(G).
 
 run_goal(G) :- pragma_goal(G), !, run_pragma_goal(G).
 run_goal(rename(A, N)) :- !,              % the old name still works
