@@ -36,10 +36,11 @@
 
     The memory is bounded: it keeps the last memory_limit/1 requests
     (default 50; memory_set_limit/1 changes it), the oldest dropped whole
-    when a new one begins.  A request of the three-part cell costs about
-    3 KB to 20 KB (docs/rvg.md, "What the system remembers", has the
-    measurements), so the default stays under about 1 MB whatever the
-    length of the session.
+    when a new one begins.  Measured in the three-part cell (docs/rvg.md,
+    "What the system remembers"): a one-motion request keeps about 4.5 KB,
+    a stack of three parts (40 motions, 52 nodes) about 35 KB, so 50
+    stacks about 1.9 MB; 10,000 requests keep the last 50 and no more
+    (tests/prolog/test_memory.pl).
 
     The API below is what Pragma's English answers are built on; it is
     also usable from the planner's toplevel (?- memory_requests(Rs)).
@@ -76,6 +77,7 @@
     base_/3,            % base_(Request, Seq, World): the world when Request began
     delta_/3,           % delta_(Request, Seq, d(Objs, Gone, Arm, Held)): what changed at Seq
     request_order_/1,   % request_order_(Id), oldest first
+    has_child_/1,       % has_child_(Id): an open node has a kept child
     limit_/1.           % the number of requests kept
 
 /* Open nodes are kept in a global variable, not the database: a list of
@@ -86,9 +88,9 @@
 memory_reset :-
     retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_)),
     retractall(base_(_,_,_)), retractall(delta_(_,_,_)),
-    retractall(request_order_(_)),
+    retractall(request_order_(_)), retractall(has_child_(_)),
     nb_setval(memory_open, []),
-    nb_setval(memory_seq, 0),
+    flag(memory_seq, _, 0),
     nb_setval(memory_count, 0),
     nb_setval(memory_world, none).
 
@@ -103,7 +105,7 @@ memory_set_limit(N) :-
 
 state(K, V) :- ( nb_current(K, V0) -> V = V0 ; memory_reset, nb_getval(K, V) ).
 
-next_seq(S) :- state(memory_seq, S0), S is S0 + 1, nb_setval(memory_seq, S).
+next_seq(S) :- flag(memory_seq, S0, S0 + 1), S is S0 + 1.
 next_id(Id) :- flag(memory_id, Id0, Id0 + 1), Id is Id0 + 1.
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
@@ -138,18 +140,18 @@ record(E) :-
     ),
     note_world(Open1, S),
     event(E, S, Open1, Open),
-    nb_setval(memory_open, Open).
+    ( Open == Open0 -> true ; nb_setval(memory_open, Open) ).
 
 %   The world as it is when event S is heard, as a change from the last.
 note_world(Open, S) :-
     (   open_request(Open, R)
     ->  planner:current_world(W),
         state(memory_world, W0),
-        (   W0 == none -> true
-        ;   W == W0 -> true
-        ;   world_delta(W0, W, D), assertz(delta_(R, S, D))
-        ),
-        nb_setval(memory_world, W)
+        (   W == W0 -> true
+        ;   W0 == none -> nb_setval(memory_world, W)
+        ;   world_delta(W0, W, D), assertz(delta_(R, S, D)),
+            nb_setval(memory_world, W)
+        )
     ;   true
     ).
 
@@ -179,7 +181,7 @@ event(subtask_ended(K, St), S, Open0, Open) :- !,
 event(Motion, S, Open, Open) :-
     (   Open = [open(P, _, _, _)|_]
     ->  open_request(Open, R), next_id(Id),
-        assertz(node_(Id, P, R, motion(Motion), S, S))
+        assertz(node_(Id, P, R, motion(Motion), S, S)), note_child(P)
     ;   true
     ).
 
@@ -216,7 +218,7 @@ close_node(open(Id, Kind, S0, _), Below, S, St) :-
     (   Below = [open(P, _, _, _)|_] -> true ; P = none ),
     (   Below == [] -> R = Id ; open_request(Below, R) ),
     (   keep_node(Kind, Id)
-    ->  assertz(node_(Id, P, R, Kind, S0, S)),
+    ->  assertz(node_(Id, P, R, Kind, S0, S)), note_child(P),
         ( St == done -> true ; assertz(status_(Id, St)) )
     ;   Kind = request(_, _, _)
     ->  drop_request(Id)
@@ -225,9 +227,12 @@ close_node(open(Id, Kind, S0, _), Below, S, St) :-
     (   Kind = request(_, _, _) -> nb_setval(memory_world, none) ; true ).
 
 %   Requests and tasks are kept; a subtask only when something is under it.
-keep_node(request(_, _, _), Id) :- !, node_(_, Id, _, _, _, _), !.
-keep_node(task(_), _) :- !.
-keep_node(_, Id) :- node_(_, Id, _, _, _, _), !.
+keep_node(K, Id) :-
+    (   retract(has_child_(Id)) -> true
+    ;   K = task(_)
+    ).
+
+note_child(P) :- ( P == none -> true ; has_child_(P) -> true ; assertz(has_child_(P)) ).
 
 %   The number of requests kept is counted in memory_count, so keeping
 %   the bound costs nothing while under it.
@@ -253,15 +258,26 @@ drop_request(R) :-
 %   d(Objs, Gone, Arm, Held): the objects that are new or changed, the
 %   names of those that left the world, the arm and the gripper.
 world_delta(w(Os0, _, _), w(Os, A, H), d(Ch, Gone, A, H)) :-
-    exclude([O]>>memberchk_eq(O, Os0), Os, Ch),
+    exclude([O]>>memberchk_eq(O, Os0), Os, Ch0),
+    maplist(compact_change(Os0), Ch0, Ch),
     findall(N, ( member(obj(N,_,_,_,_), Os0), \+ memberchk(obj(N,_,_,_,_), Os) ), Gone).
 
 memberchk_eq(X, [Y|Ys]) :- ( X == Y -> true ; memberchk_eq(X, Ys) ).
+
+%   An object that only moved (or turned) is kept as at(Name, Loc, Ori).
+compact_change(Os0, obj(N,L,O,F,As), C) :-
+    (   memberchk(obj(N,_,_,F0,As0), Os0), F0 == F, As0 == As
+    ->  C = at(N, L, O)
+    ;   C = obj(N,L,O,F,As)
+    ).
 
 apply_delta(d(Ch, Gone, A, H), w(Os0, _, _), w(Os, A, H)) :-
     exclude([obj(N,_,_,_,_)]>>memberchk(N, Gone), Os0, Os1),
     foldl(put_obj, Ch, Os1, Os).
 
+put_obj(at(N,L,O), Os0, Os) :- !,
+    append(B, [obj(N,_,_,F,As)|A], Os0), !,
+    append(B, [obj(N,L,O,F,As)|A], Os).
 put_obj(obj(N,L,O,F,As), Os0, Os) :-
     (   append(B, [obj(N,_,_,_,_)|A], Os0)
     ->  append(B, [obj(N,L,O,F,As)|A], Os)

@@ -1958,8 +1958,10 @@ recall(how(E), T) :- !,
     event_node(E, N0), set_event_focus(N0),
     single_task(N0, N),
     steps(N, Ss),
-    (   Ss == []
+    (   Ss == [], memory_world_before(N, WB), memory_world_after(N, WA), WB == WA
     ->  T = 'I did not have to do anything: it was already done.'
+    ;   Ss == []
+    ->  phrase_of(N, gerund, G), format(atom(T), "By ~w.", [G])
     ;   maplist([S, G]>>phrase_of(S, gerund, G), Ss, Gs),
         atomic_list_concat(Gs, '; then ', GT),
         format(atom(T), "By ~w.", [GT])
@@ -2104,12 +2106,16 @@ single_task(N0, N) :-
 %   The steps of a node, for "how": its children, a child that is the
 %   same act said again replaced by its own steps.
 steps(N, Ss) :-
-    memory_children(N, Cs),
+    memory_children(N, Cs0), exclude(attribute_task, Cs0, Cs),
     foldl([C, S0, S]>>( same_act(C, N), \+ memory_node(C, motion(_)) -> steps(C, CS), append(S0, CS, S)
                       ; append(S0, [C], S) ), Cs, [], Ss).
 
+%   "insert a red cube" also sets the new part's colour, shape and size:
+%   those tasks are part of the insert, not things to tell.
+attribute_task(N) :- memory_node(N, task(G)), functor(G, F, _), memberchk(F, [set_attr, clear_attr]).
+
 request_past(R, P) :-
-    memory_children(R, Ts),
+    memory_children(R, Ts0), exclude(attribute_task, Ts0, Ts),
     maplist([T, X]>>phrase_of(T, past, X), Ts, Xs),
     names_text(Xs, ' and then ', P).
 
@@ -2148,7 +2154,9 @@ act_words(mate(A, B), _, mate, R) :- format(atom(R), "~w with ~w", [A, B]).
 act_words(twist(A), _, twist, A).
 act_words(fasten(A, B), _, fasten, R) :- format(atom(R), "~w to ~w", [A, B]).
 act_words(moveArm(L), _, move, R) :- list_text(L, LT), format(atom(R), "the arm to ~w", [LT]).
+act_words(unGrip, N, drop, H) :- memory_world_before(N, W), world_held(W, H), H \== nothing, !.
 act_words(unGrip, _, open, 'the gripper').
+act_words(rotateGripper(D), _, turn, R) :- num_text(D, DT), format(atom(R), "the gripper ~w degrees", [DT]).
 act_words(grip, _, close, 'the gripper').
 act_words(remove(A), _, remove, A).
 act_words(insert(A, L, _), _, insert, R) :- list_text(L, LT), format(atom(R), "~w at ~w", [A, LT]).
@@ -2187,6 +2195,7 @@ verb_forms(remove, removing, removed).
 verb_forms(insert, inserting, inserted).
 verb_forms(set, setting, set).
 verb_forms(do, doing, did).
+verb_forms(drop, dropping, dropped).
 
 /* Undo: the motions that bring the parts back where a request found them. */
 
@@ -2201,7 +2210,8 @@ undo_outcome(What, W, Out) :-
     (   Rs == [] -> refuse('I have not done anything to undo.') ; true ),
     (   What == last
     ->  last(Rs, R), memory_world_before(R, WT0),
-        findall(P, ( world_object(W, P, L, _, _), world_object(WT0, P, L0, _, _), \+ same_point(L, L0) ), Ps0),
+        findall(P, ( world_object(W, P, L, _, _), world_object(WT0, P, L0, _, _),
+                     ( \+ same_point(L, L0) ; world_held(W, P), \+ world_held(WT0, P) ) ), Ps0),
         findall(P, ( world_object(WT0, P, _, _, _), \+ world_object(W, P, _, _, _) ), Gone)
     ;   What = part(P1),
         (   reverse(Rs, Rev), member(R, Rev), memory_world_before(R, WB), memory_world_after(R, WA),
@@ -2281,6 +2291,7 @@ english_help_line('  move the arm to 5 5 5    rotate the gripper 90 degrees    o
 english_help_line('  insert a small red cube called part4 at 3 3 0         remove part4').
 english_help_line('  where is part1?   what is on part3?   which cubes are on the table?').
 english_help_line('  how many parts are red?   is part2 on part1?   what is the gripper holding?').
+english_help_line('  what did you do?   why did you move part2?   how did you do it?   undo that').
 english_help_line('  show the world    reset the world    save the moves    trace the moves').
 english_help_line('  draw the world in cell.svg        (a picture of the cell: top and side view)').
 english_help_line('  connect the robot    set the speed to 5    quit').
