@@ -660,11 +660,17 @@ ref_one(which(T, Ns), _, ask(which(T, Ns))).
 %   Clause is a list of CPSR frames.  Outcome is one of
 %     goals(Goals)             planner goals to run, in order
 %     answer(Text)             the answer to a question
+%     answer(recall(Form))     a question about the past, answered from
+%                              the event memory when the line is
+%                              performed (recall_text/2)
+%     seq(Outcomes)            several, in order (undo: its goals, then
+%                              what it did)
 %     ask(which(Text, Names))  a definite phrase fits several parts
 %     ask(create(Name))        a name that is not in the world
 %     error(Text)              cannot be done, and why
 %     quit
-%   D is D0 with "it" moved to the clause's focus.
+%   D is D0 with "it" moved to the clause's focus.  Pure but for undo
+%   ("undo that", "put part1 back"), which reads the event memory.
 interpret(Clause, W, D0, D, Outcome) :-
     (   odd_question(Clause, T)
     ->  D1 = D0, Outcome1 = error(T)
@@ -1791,6 +1797,9 @@ article(Words, A) :-
 
 :- dynamic event_focus_/1.
 
+%   np_words/2 once: it leaves a choice point that loops on backtracking.
+np_of(Ws, NP) :- once(np_words(Ws, NP)).
+
 set_event_focus(N) :- retractall(event_focus_(_)), assertz(event_focus_(N)).
 
 %   Questions Pragma cannot read yet and must not answer as if it could:
@@ -1829,11 +1838,14 @@ past_items(Items) :-
     ).
 
 %   The shapes of the clauses about the past.
-past_form([verb(undo, _)|_], W, _, Out, keep) :- !,
-    undo_outcome(last, W, Out).
+past_form([verb(undo, _)|Rest], W, _, Out, keep) :- !,
+    (   ( Rest == [] ; Rest = [np(Ws)], np_of(Ws, NP), np_prop(NP, pron(P)), memberchk(P, [that, it]) )
+    ->  undo_outcome(last, W, Out)
+    ;   refuse('I can undo the last request ("undo that"), or put a part back ("put part1 back").')
+    ).
 past_form(Items, W, D, Out, Focus) :-
     memberchk(prt(back), Items), memberchk(verb(_, _), Items), !,
-    (   member(np(Ws), Items), np_words(Ws, NP), np_is_part(NP),
+    (   member(np(Ws), Items), np_of(Ws, NP), np_is_part(NP),
         \+ np_prop(NP, pron(them)), \+ np_prop(NP, plural)
     ->  part(W, D, NP, P), undo_outcome(part(P), W, Out), Focus = P
     ;   undo_outcome(last, W, Out), Focus = keep
@@ -1844,14 +1856,14 @@ past_form([q(Q), past, np(You)|Rest], W, D, answer(recall(F)), Focus) :-
     phrase(past_event(W, D, E, Focus0), Rest, Rest1),
     past_question(Q, E, Rest1, W, D, F, Focus0, Focus).
 past_form([q(how), past, qnp(QWs), np(You)|Rest], W, D, answer(recall(count_touched(E))), keep) :-
-    you(You), np_words(QWs, _), !,
+    you(You), np_of(QWs, _), !,
     phrase(([ving(touch)], [sub(while)], [np(You2)], { you(You2) }, past_event(W, D, E, _)), Rest, []).
 past_form([q(what), past, np(You), ving(S)|_], _, _, _, _) :-     % "what did you do with part1?"
     you(You), do_stem(S), !,
     refuse('I can say what I did ("what did you do?"), not what I did with one part; ask "why did you move part1?".').
 past_form([q(what), past, prep(on), np(Ws), sub(Sub), np(You)|Rest], W, D, answer(recall(past_on(P, Sub, E))), P) :-
     you(You), !,
-    np_words(Ws, NP), part(W, D, NP, P),
+    np_of(Ws, NP), part(W, D, NP, P),
     phrase(past_event(W, d(P, []), E, _), Rest, []).
 
 you(Ws) :- member(w(_,_,_,'PRON',As), Ws), memberchk(pron-you, As), !.
@@ -1863,14 +1875,14 @@ past_question(how, E, [], _, _, how(E), F, F) :- !.
 past_question(what, do, [], _, _, what(last), _, keep) :- !.
 past_question(what, focus, [], _, _, what(last), _, keep) :- !.
 past_question(what, do, [sub(before), np(Ws)], _, _, what(before), _, keep) :-
-    np_words(Ws, NP), np_prop(NP, pron(P)), memberchk(P, [that, it]), !.
+    np_of(Ws, NP), np_prop(NP, pron(P)), memberchk(P, [that, it]), !.
 past_question(did, E, [], _, _, did(E), F, F) :- !.
 past_question(had, E, [sub(Sub), np(You)|Rest], W, D, had(E, Sub, E2), F, F) :-
     you(You), phrase(past_event(W, D, E2, _), Rest, []), !.
 
 %   past_event(+W, +D, -Event, -Focus): the verb and its arguments.
 %   Event is ev(Verb, Parts, Dest) or focus ("do that", "do it", "do").
-past_event(_, _, focus, keep) --> [ving(S)], { do_stem(S) }, [np(Ws)], { np_words(Ws, NP), np_prop(NP, pron(_)) }, !.
+past_event(_, _, focus, keep) --> [ving(S)], { do_stem(S) }, [np(Ws)], { np_of(Ws, NP), np_prop(NP, pron(_)) }, !.
 past_event(_, _, do, keep) --> [ving(S)], { do_stem(S) }, !.
 past_event(W, D, ev(V, Ps, Dest), Focus) -->
     [ving(Stem)], prts(_),
@@ -1882,6 +1894,12 @@ past_event(W, D, ev(V, Ps, Dest), Focus) -->
     ->  append([Ps0, [B], Ons], Ps), Dest = none
     ;   Ps = Ps0, Dest = Dest0
     },
+    {   V = other(_)
+    ->  refuse('I can tell about picking up, moving, putting, stacking, dropping, touching and clearing parts.')
+    ;   Ps == []
+    ->  refuse('Which part? For example, "why did you move part1?"')
+    ;   true
+    },
     { Ps = [P|_] -> Focus = P ; Focus = keep }.
 
 do_stem(do).
@@ -1891,17 +1909,17 @@ do_stem(done).
 prts([P|Ps]) --> [prt(P)], !, prts(Ps).
 prts([]) --> [].
 
-event_objects(W, D, Ps) --> [np(Ws)], !, { np_words(Ws, NP), event_part(W, D, NP, Ps) }.
+event_objects(W, D, Ps) --> [np(Ws)], !, { np_of(Ws, NP), event_part(W, D, NP, Ps) }.
 event_objects(_, _, []) --> [].
 
 event_dest(W, D, on(B)) --> [prep(P)], { memberchk(P, [on, to]) }, [np(Ws)], !,
-    { np_words(Ws, NP), part(W, D, NP, B) }.
+    { np_of(Ws, NP), part(W, D, NP, B) }.
 event_dest(_, _, none) --> [].
 
 %   "stack part1 on part2 on part3": the parts after the first only
 %   narrow nothing (a stack is found by any part in it).
 more_pps(W, D, [B|Bs]) --> [prep(on), np(Ws)], !,
-    { np_words(Ws, NP), part(W, D, NP, B) }, more_pps(W, D, Bs).
+    { np_of(Ws, NP), part(W, D, NP, B) }, more_pps(W, D, Bs).
 more_pps(W, D, Bs) --> [prep(_), np(_)], !, more_pps(W, D, Bs).
 more_pps(W, D, Bs) --> [prep(_), loc(_)], !, more_pps(W, D, Bs).
 more_pps(_, _, []) --> [].
@@ -2041,6 +2059,8 @@ kind_matches(drop, unGrip, [P], _, N) :-
     memory_parent(N, R), memory_node(R, request(_, _, _)),
     memory_world_before(N, W), world_held(W, P).
 kind_matches(touch, fetch(P), [P], _, _).
+kind_matches(touch, motion(moved(_, _, P)), [P], _, _).
+kind_matches(touch, motion(rotated(_, P, _, _)), [P], _, _).
 kind_matches(clear, clear_top(P), [P], _, _).
 
 moved_part(_, fetchFromTo(P, _), P).
@@ -2067,7 +2087,6 @@ verb_past(stack, stacked).
 verb_past(drop, dropped).
 verb_past(touch, touched).
 verb_past(clear, cleared).
-verb_past(other(S), T) :- atom_concat(S, ed, T).
 
 %   purpose(+Node, -Purpose): the goal Node was done for, skipping the
 %   nodes that are the same act said again (the fetchFromTo that does a
