@@ -73,7 +73,7 @@
 
 :- dynamic
     node_/6,            % node_(Id, Parent, Request, Kind, Start, End); Parent none for a request
-    status_/2,          % status_(Id, done|failed)
+    status_/3,          % status_(Id, Request, failed): only failed nodes are listed
     base_/3,            % base_(Request, Seq, World): the world when Request began
     delta_/3,           % delta_(Request, Seq, d(Objs, Gone, Arm, Held)): what changed at Seq
     request_order_/1,   % request_order_(Id), oldest first
@@ -86,7 +86,7 @@
 
 %!  memory_reset is det.  Forgets everything.
 memory_reset :-
-    retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_)),
+    retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_,_)),
     retractall(base_(_,_,_)), retractall(delta_(_,_,_)),
     retractall(request_order_(_)), retractall(has_child_(_)),
     nb_setval(memory_open, []),
@@ -219,7 +219,7 @@ close_node(open(Id, Kind, S0, _), Below, S, St) :-
     (   Below == [] -> R = Id ; open_request(Below, R) ),
     (   keep_node(Kind, Id)
     ->  assertz(node_(Id, P, R, Kind, S0, S)), note_child(P),
-        ( St == done -> true ; assertz(status_(Id, St)) )
+        ( St == done -> true ; assertz(status_(Id, R, St)) )
     ;   Kind = request(_, _, _)
     ->  drop_request(Id)
     ;   true
@@ -246,7 +246,7 @@ drop_request(R) :-
     ->  state(memory_count, C0), C is C0 - 1, nb_setval(memory_count, C)
     ;   true
     ),
-    forall(node_(Id, _, R, _, _, _), retractall(status_(Id, _))),
+    retractall(status_(_, R, _)),
     retractall(node_(_, _, R, _, _, _)),
     retractall(base_(R, _, _)),
     retractall(delta_(R, _, _)).
@@ -329,7 +329,7 @@ memory_span(Id, S, E) :- must_be(integer, Id), node_(Id, _, _, _, S, E).
 
 %!  memory_status(+Id, -Status) is det.  done, or failed (the task or
 %   subtask failed; what it did before is kept).
-memory_status(Id, St) :- ( status_(Id, St0) -> St = St0 ; St = done ).
+memory_status(Id, St) :- ( status_(Id, _, St0) -> St = St0 ; St = done ).
 
 %!  memory_nodes(-Ids) is det.  Every node remembered, in the order they began.
 memory_nodes(Ids) :-
