@@ -97,6 +97,13 @@ e did         cat QCOP #A COP attr q did attr tense past
 e had         cat QCOP #A COP attr q had attr tense past
 e was         cat QCOP #A COP RELCOP attr q was attr tense past
 e were        cat QCOP #A COP RELCOP attr q was attr tense past
+e have        cat QCOP #A COP attr q did attr tense past
+e has         cat QCOP #A COP attr q did attr tense past
+e since       cat SUB #A attr sub since
+e we          cat NP PRON attr pron we
+e began       cat ATTACH_Q VING attr task begin
+e begin       cat ATTACH_Q VING morph verb attr task begin
+e support     cat ATTACH_Q VING morph verb attr task support
 e why         cat WHY attr q why
 e when        cat WHY attr q when
 e before      cat SUB #A attr sub before

@@ -1861,6 +1861,10 @@ past_form([q(how), past, qnp(QWs), np(You)|Rest], W, D, answer(recall(count_touc
 past_form([q(what), past, np(You), ving(S)|_], _, _, _, _) :-     % "what did you do with part1?"
     you(You), do_stem(S), !,
     refuse('I can say what I did ("what did you do?"), not what I did with one part; ask "why did you move part1?".').
+past_form([q(what), past, np(Ws), ving(support), sub(Sub), np(You)|Rest], W, D, answer(recall(past_on(P, Sub, E))), P) :-
+    you(You), !,                          % "what did part3 support before you moved it?"
+    np_of(Ws, NP), part(W, D, NP, P),
+    phrase(past_event(W, d(P, []), E, _), Rest, []).
 past_form([q(what), past, prep(on), np(Ws), sub(Sub), np(You)|Rest], W, D, answer(recall(past_on(P, Sub, E))), P) :-
     you(You), !,
     np_of(Ws, NP), part(W, D, NP, P),
@@ -1877,6 +1881,9 @@ past_question(what, focus, [], _, _, what(last), _, keep) :- !.
 past_question(what, do, [sub(before), np(Ws)], _, _, what(before), _, keep) :-
     np_of(Ws, NP), np_prop(NP, pron(P)), memberchk(P, [that, it]), !.
 past_question(did, E, [], _, _, did(E), F, F) :- !.
+past_question(did, E, [sub(since), np(We), ving(S)], _, _, did(E), F, F) :-   % "since we began"
+    memberchk(S, [begin, began, start, started]),
+    np_of(We, NP), np_prop(NP, pron(we)), !.
 past_question(had, E, [sub(Sub), np(You)|Rest], W, D, had(E, Sub, E2), F, F) :-
     you(You), phrase(past_event(W, D, E2, _), Rest, []), !.
 
