@@ -30,7 +30,8 @@
     listener), so the memory holds what was really done.  A subtask that
     made no motion and has no recorded subtask (fetching a part already
     held, clearing a top that was clear, a depart already at the safe
-    height) is not kept.  Attribute tasks (set_attr/3, clear_attr/2, which
+    height) is not kept.  Loading a world (initialize/1) and connecting
+    the arm (connected/1) are not requests.  Attribute tasks (set_attr/3, clear_attr/2, which
     "insert a red cube" uses to colour the new part) are not requests of
     their own: they are kept as tasks of the request that ran them.
 
@@ -161,6 +162,7 @@ event(request_started(Text, Clause, Goals), S, [], [open(R, request(Text, Clause
     begin_request(R, S).
 event(request_ended(_), S, Open, []) :- !,
     close_all(Open, S).
+event(task_started(G), _, [], []) :- not_a_request(G), !.
 event(task_started(G), S, Open0, [open(T, task(G), S, false)|Open]) :- !,
     (   Open0 == []
     ->  begin_request(R, S),
@@ -184,6 +186,10 @@ event(Motion, S, Open, Open) :-
         assertz(node_(Id, P, R, motion(Motion), S, S)), note_child(P)
     ;   true
     ).
+
+%   Loading a world and connecting the arm are not things the arm did.
+not_a_request(initialize(_)).
+not_a_request(connected(_)).
 
 begin_request(R, S) :-
     next_id(R),

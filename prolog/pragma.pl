@@ -2236,13 +2236,20 @@ undo_outcome(What, W, Out) :-
     (   Rs == [] -> refuse('I have not done anything to undo.') ; true ),
     (   What == last
     ->  last(Rs, R), memory_world_before(R, WT0),
+        memory_world_after(R, WA0),
+        (   same_parts(W, WA0) -> true
+        ;   refuse('The parts are no longer where my last request left them (was the world reset?), so I will not undo it.')
+        ),
         findall(P, ( world_object(W, P, L, _, _), world_object(WT0, P, L0, _, _),
                      ( \+ same_point(L, L0) ; world_held(W, P), \+ world_held(WT0, P) ) ), Ps0),
         findall(P, ( world_object(WT0, P, _, _, _), \+ world_object(W, P, _, _, _) ), Gone)
     ;   What = part(P1),
         (   reverse(Rs, Rev), member(R, Rev), memory_world_before(R, WB), memory_world_after(R, WA),
             world_object(WB, P1, L1, _, _), world_object(WA, P1, L2, _, _), \+ same_point(L1, L2)
-        ->  memory_world_before(R, WT0), Ps0 = [P1], Gone = []
+        ->  memory_world_before(R, WT0), Ps0 = [P1], Gone = [],
+            (   world_object(W, P1, L3, _, _), same_point(L2, L3) -> true
+            ;   refuse('~w is no longer where I left it (was the world reset?), so I will not put it back.', [P1])
+            )
         ;   refuse('I never moved ~w.', [P1])
         )
     ),
@@ -2262,6 +2269,11 @@ undo_outcome(What, W, Out) :-
     names_text(Xs, ' and ', XT),
     format(atom(T), "I put ~w.", [XT]),
     Out = seq([goals(Gs), answer(T)]).
+
+%   Every part of W is where it is in W1, and no other.
+same_parts(W, W1) :-
+    world_objects(W, Ns), world_objects(W1, Ns1), msort(Ns, S), msort(Ns1, S),
+    forall(( world_object(W, N, L, _, _), world_object(W1, N, L1, _, _) ), same_point(L, L1)).
 
 %   An order in which each part can go straight to its old place: nothing
 %   on it, its old support already back, its old spot free.

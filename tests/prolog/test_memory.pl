@@ -11,6 +11,7 @@
 */
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- dynamic six_parts_file/1.
 :- use_module('../../prolog/planner').
 :- use_module('../../prolog/memory').
 :- use_module('../../prolog/motion').
@@ -24,6 +25,11 @@ with_yes(G) :-
     setup_call_cleanup(autoAnswer(yes), G, retractall(planner:setting(auto_answer, _))).
 
 quiet(G) :- with_output_to(string(_), G).
+
+:- prolog_load_context(directory, D),
+   atom_concat(D, '/../worlds/six_parts.pl', F),
+   assertz(six_parts_file(F)).
+six_parts(F) :- six_parts_file(F).
 
 kind_node(K, N) :- memory_nodes(Ns), member(N, Ns), memory_node(N, K), !.
 
@@ -121,6 +127,13 @@ test(pragma_request_events) :-
     memory_requests([R]),
     memory_node(R, request("put part1 on part2", 'put part1 on part2', [putOn(part1, part2)])),
     memory_children(R, [T]), memory_node(T, task(putOn(part1, part2))).
+
+test(loading_a_world_is_not_a_request) :-
+    fresh,
+    six_parts(F), quiet(initialize(F)),
+    memory_requests([]),
+    quiet(fetch(part4)),
+    memory_requests([R]), memory_children(R, [T]), memory_node(T, task(fetch(part4))).
 
 test(bad_arguments, [error(type_error(integer, x))]) :-
     memory_parent(x, _).
