@@ -102,6 +102,7 @@ awk -v file="$FILE" '
       okn[num[t]] = ok[t]
       if (ok[t]) { pass++; if (st[t] != "now") printf "turn %s passes (marked later: mark it now)\n", num[t]; prev = w; continue }
       bad = ""
+      if (st[t] != "now" && w == prev) { if (!judged) waiting++; else if (refusal(a)) refused++ }
       if (st[t] == "now") bad = "a turn marked now failed"
       else if (w != prev) bad = "a turn not handled yet changed the world"
       else if (judged && !refusal(a)) bad = "a turn not handled yet gave an answer that is neither the expected one nor a refusal"
@@ -112,6 +113,7 @@ awk -v file="$FILE" '
       }
       prev = w
     }
+    if (refused + waiting) printf "not yet: %d refused, %d waiting on earlier turns\n", refused, waiting
     printf "%d/%d turns pass\n", pass, T
     exit fail > 0
   }' "$WORK/out"
