@@ -45,7 +45,7 @@ e raise       cat VERB morph verb attr task depart
 e retract     cat VERB morph verb attr task depart
 e rotate      cat ATTACH_Q VING VERB morph verb attr task rotate
 e turn        cat ATTACH_Q VING VERB morph verb attr task rotate
-e twist       cat VERB morph verb attr task rotate
+e twist       cat ATTACH_Q VING VERB morph verb attr task rotate
 e open        cat ATTACH_Q VING VERB morph verb attr task open
 e close       cat ATTACH_Q VING VERB morph verb attr task close
 e grip        cat ATTACH_Q VING VERB morph verb attr task grip
@@ -74,10 +74,10 @@ e help        cat VERB attr task help
 e connect     cat VERB morph verb attr task connect
 e disconnect  cat VERB morph verb attr task disconnect
 e mate        cat ATTACH_Q VING VERB morph verb attr task mate
-e screw       cat VERB morph verb attr task mate
+e screw       cat ATTACH_Q VING VERB morph verb attr task mate
 e fasten      cat ATTACH_Q VING VERB morph verb attr task fasten
-e glue        cat VERB morph verb attr task fasten
-e weld        cat VERB morph verb attr task fasten
+e glue        cat ATTACH_Q VING VERB morph verb attr task fasten
+e weld        cat ATTACH_Q VING VERB morph verb attr task fasten
 e initialize  cat VERB morph verb attr task initialize
 e initialise  cat VERB morph verb attr task initialize
 e reset       cat VERB attr task initialize

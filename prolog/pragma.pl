@@ -1902,7 +1902,7 @@ past_event(W, D, ev(V, Ps, Dest), Focus) -->
     ;   Ps = Ps0, Dest = Dest0
     },
     {   V = other(_)
-    ->  refuse('I can tell about picking up, moving, putting, stacking, dropping, touching and clearing parts.')
+    ->  refuse('I can tell about picking up, moving, putting, stacking, dropping, touching, clearing, assembling, mating, fastening and twisting parts.')
     ;   Ps == []
     ->  refuse('Which part? For example, "why did you move part1?"')
     ;   true
@@ -1920,18 +1920,30 @@ event_objects(W, D, Ps) --> [np(Ws)], !, { np_of(Ws, NP), event_part(W, D, NP, P
 event_objects(_, _, []) --> [].
 
 event_dest(W, D, on(B)) --> [prep(P)], { memberchk(P, [on, to]) }, [np(Ws)], !,
-    { np_of(Ws, NP), part(W, D, NP, B) }.
+    { np_of(Ws, NP), past_part(W, D, NP, B) }.
 event_dest(_, _, none) --> [].
 
 %   "stack part1 on part2 on part3": the parts after the first only
 %   narrow nothing (a stack is found by any part in it).
 more_pps(W, D, [B|Bs]) --> [prep(on), np(Ws)], !,
-    { np_of(Ws, NP), part(W, D, NP, B) }, more_pps(W, D, Bs).
+    { np_of(Ws, NP), past_part(W, D, NP, B) }, more_pps(W, D, Bs).
 more_pps(W, D, Bs) --> [prep(_), np(_)], !, more_pps(W, D, Bs).
 more_pps(W, D, Bs) --> [prep(_), loc(_)], !, more_pps(W, D, Bs).
 more_pps(_, _, []) --> [].
 
-event_part(W, D, NP, [P]) :- part(W, D, NP, P).
+event_part(W, D, NP, [P]) :- past_part(W, D, NP, P).
+
+%   A part named in a question about the past may be one that is no
+%   longer in the world (fastened into another, removed): its name is
+%   enough when a remembered world has it.
+past_part(W, D, NP, P) :-
+    (   np_prop(NP, name(N)), \+ world_object(W, N, _, _, _), remembered_part(N)
+    ->  P = N
+    ;   part(W, D, NP, P)
+    ).
+
+remembered_part(N) :-
+    memory_requests(Rs), member(R, Rs), memory_world_before(R, WB), world_object(WB, N, _, _, _), !.
 
 %   The verbs of events, by stem, to the kind of thing done.
 event_verb(S, pickup) :- memberchk(S, [pick, fetch, get, grab, take, lift, grasp, grip, hold]), !.
@@ -1941,6 +1953,10 @@ event_verb(stack, stack) :- !.
 event_verb(S, drop) :- memberchk(S, [drop, release]), !.
 event_verb(touch, touch) :- !.
 event_verb(clear, clear) :- !.
+event_verb(assemble, assemble) :- !.
+event_verb(S, mate) :- memberchk(S, [mate, screw]), !.
+event_verb(S, fasten) :- memberchk(S, [fasten, glue, weld]), !.
+event_verb(S, twist) :- memberchk(S, [twist, turn, rotate]), !.
 event_verb(S, other(S)).
 
 /* The answers, at perform time. */
@@ -2069,6 +2085,10 @@ kind_matches(touch, fetch(P), [P], _, _).
 kind_matches(touch, motion(moved(_, _, P)), [P], _, _).
 kind_matches(touch, motion(rotated(_, P, _, _)), [P], _, _).
 kind_matches(clear, clear_top(P), [P], _, _).
+kind_matches(assemble, assemble(A, B, _), Ps, _, _) :- forall(member(P, Ps), memberchk(P, [A, B])).
+kind_matches(mate, mate(A, B), Ps, _, _) :- forall(member(P, Ps), memberchk(P, [A, B])).
+kind_matches(fasten, fasten(A, B), Ps, _, _) :- forall(member(P, Ps), memberchk(P, [A, B])).
+kind_matches(twist, twist(P), [P], _, _).
 
 moved_part(_, fetchFromTo(P, _), P).
 moved_part(_, putOn(P, _), P).
@@ -2094,6 +2114,10 @@ verb_past(stack, stacked).
 verb_past(drop, dropped).
 verb_past(touch, touched).
 verb_past(clear, cleared).
+verb_past(assemble, assembled).
+verb_past(mate, mated).
+verb_past(fasten, fastened).
+verb_past(twist, twisted).
 
 %   purpose(+Node, -Purpose): the goal Node was done for, skipping the
 %   nodes that are the same act said again (the fetchFromTo that does a
@@ -2104,7 +2128,18 @@ purpose(N, P) :-
     memory_node(P0, K),
     (   K = request(_, _, _) -> fail
     ;   same_act(N, P0) -> purpose(P0, P)
+    ;   means(P0) -> purpose(P0, P)
     ;   P = P0
+    ).
+
+%   Steps that are only how the arm gets somewhere are not purposes: a
+%   spot cleared while approaching is cleared for what the approach is
+%   for.
+means(N) :-
+    memory_node(N, K),
+    (   K = approach(_) -> true
+    ;   K == depart -> true
+    ;   K = placeAt(_), memory_parent(N, G), memory_node(G, GK), GK = fetchFromTo(_, _)
     ).
 
 same_act(N, P) :-
