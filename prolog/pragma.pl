@@ -2073,6 +2073,8 @@ kind_matches(move, K, [P], Dest, N) :-
     memberchk(K, [fetchFromTo(P, _), putOn(P, _), placeAt(_)]),
     moved_part(N, K, P),
     ( Dest == none -> true ; Dest = on(B), memory_world_after(N, W), world_rests_on(W, P, B) ).
+kind_matches(move, store(P, _), [P], none, _).
+kind_matches(move, restore(P, _), [P], none, _).
 kind_matches(put, K, Ps, Dest, N) :- kind_matches(move, K, Ps, Dest, N).
 kind_matches(stack, stack(A, B, C, _), Ps, _, _) :-
     (   Ps = [_, _, _] -> Ps == [A, B, C]
