@@ -688,7 +688,7 @@ interpret(Clause, W, D0, D, Outcome) :-
 %   -- unless the clause itself names the other part ("... and glue it to
 %   part3").
 assumption_notice(Clause, d(guess(N, Others), _), Out0, Out) :-
-    \+ Out0 = error(_), \+ Out0 = ask(_),
+    \+ Out0 = error(_), \+ Out0 = ask(_), \+ Out0 = answer(_),   % commands only
     member(frame(_, Ws), Clause), member(w(_, _, _, 'PRON', As), Ws), memberchk(pron-it, As), !,
     outcome_parts(Out0, Named),
     subtract(Others, Named, Rest),
@@ -756,7 +756,7 @@ form_outcome(command(T, V, Prts, Neg, Args), W, D, Out, Focus) :-
     catch(command(T, V, Prts, Neg, Args, W, D, Out, Focus), stop(Out0),
           ( Out = Out0, Focus = keep )).
 
-social_answer(thanks, 'You''re welcome.').
+social_answer(thanks, 'You''re welcome!').
 social_answer(hello, 'Hello. What shall I do?').
 
 %   "can you pick up part3?": the goals rehearsed against W (no arm, no
@@ -827,11 +827,6 @@ pp_with(PPs, Preps, pp(P, O)) :- member(pp(P, O), PPs), memberchk(P, Preps), !.
 
 %!  command(+Task, +Verb, +Prts, +Neg, +Args, +W, +D, -Outcome, -Focus)
 command(quit, _, _, _, _, _, _, quit, keep) :- !.
-command(thanks, _, _, _, Args, _, _, Out, keep) :- !,
-    (   objects(Args, NPs), ( NPs == [] ; NPs = [NP], np_prop(NP, pron(you)) )
-    ->  Out = answer('You''re welcome!')
-    ;   Out = error('I don''t understand.')
-    ).
 command(help, _, _, _, Args, _, _, goals([english_help(Topic)]), keep) :- !,
     (   first_object(Args, NP), np_kind(NP, prolog) -> Topic = prolog
     ;   Topic = english
@@ -1803,17 +1798,12 @@ np_of(Ws, NP) :- once(np_words(Ws, NP)).
 set_event_focus(N) :- retractall(event_focus_(_)), assertz(event_focus_(N)).
 
 %   Questions Pragma cannot read yet and must not answer as if it could:
-%   a particle with no verb ("is part1 up?"), and "on top of" in a
-%   question, which SHRDLU asked back about (directly on, or anywhere
-%   above?); until that question back exists it is refused.
-odd_question(Clause, T) :-
+%   a particle with no verb ("is part1 up?").  ("on top of" in a question
+%   is asked back about: on_top_of_reading/4.)
+odd_question(Clause, 'I don''t understand the question.') :-
     memberchk(frame(q, _), Clause),
-    (   member(frame(_, Ws), Clause), member(w(_,_,_,'QPRT',_), Ws),
-        \+ ( member(frame(act, AWs), Clause), member(w(_,_,_,'VING',_), AWs) )
-    ->  T = 'I don''t understand the question.'
-    ;   member(frame(_, Ws), Clause), member(w(on_top_of,_,_,_,_), Ws)
-    ->  T = 'I''m not sure what you mean by "on top of": directly on, or anywhere above? Please ask with "on".'
-    ).
+    member(frame(_, Ws), Clause), member(w(_,_,_,'QPRT',_), Ws),
+    \+ ( member(frame(act, AWs), Clause), member(w(_,_,_,'VING',_), AWs) ).
 
 %   past_clause(+Clause, +W, +D0, -D, -Outcome) is semidet.
 past_clause(Clause, W, D0, D, Out) :-
@@ -2029,16 +2019,6 @@ recall(past_on(P, Sub, E), T) :- !,
     findall(O, ( world_object(W, O, _, _, _), rel_holds(W, on, O, P) ), Os),
     (   Os == [] -> T = 'Nothing.' ; names_text(Os, ' and ', OT), format(atom(T), "~w.", [OT]) ).
 
-%   "Three of them: part1, part2 and part3."
-count_text([], 'None.') :- !.
-count_text(Ps, T) :-
-    length(Ps, N), names_text(Ps, ' and ', PT),
-    (   number_word(N, NW) -> true ; format(atom(NW), "~d", [N]) ),
-    (   N =:= 1 -> format(atom(T), "~w: ~w.", [NW, PT])
-    ;   format(atom(T), "~w of them: ~w.", [NW, PT])
-    ).
-
-number_word(N, W) :- nth1(N, ['One','Two','Three','Four','Five','Six','Seven','Eight','Nine','Ten'], W).
 
 focus_node(N) :-
     (   event_focus_(N0), memory_node(N0, _) -> N = N0
