@@ -8,6 +8,10 @@
 #   fuzz    libFuzzer on the whole compiler for FUZZTIME seconds (60); any
 #           sanitizer report, undefined behaviour included, stops it
 #
+# micc --html's page is built from micc/replay.html and the renderer
+# ../prolog/web/cell3d.js, turned into the generated header micc_web.h
+# by micc_embed (a build tool, not installed).
+#
 # Flags and the release number come from ../config.mk; installing is the
 # top-level Makefile's job.
 
@@ -18,10 +22,15 @@ FUZZTIME ?= 60
 CALC     := ../calc
 MCFLAGS  := $(CPPFLAGS) $(CFLAGS) $(WARN) $(CSTD) -I$(CALC) $(DEPFLAGS)
 SRCS     := micc_buf.c micc_diag.c micc_lex.c micc_parse.c micc_code.c micc_list.c micc.c
-HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h download.h micc_out.h $(CALC)/tm_proto.h
+HDRS     := $(SRCS:.c=.h) $(CALC)/tm_kin.h download.h micc_out.h micc_html.h micc_opc.h $(CALC)/tm_proto.h
 DL_LIBS  := $(CALC)/libtmlink.a $(shell pkg-config --libs libserialport 2>/dev/null || echo -lserialport) -lutil
 OBJS     := $(SRCS:.c=.o)
 SANOBJS  := $(SRCS:.c=.san.o)
+# only in the micc command: the replay page and the opcode reader
+CMD_SRCS := micc_main.c micc_out.c download.c micc_html.c micc_opc.c
+CMD_OBJS := $(CMD_SRCS:.c=.o)
+CMD_SANOBJS := $(CMD_SRCS:.c=.san.o)
+WEB      := replay.html ../prolog/web/cell3d.js
 
 .PHONY: all test bench fuzz clean kin
 
@@ -35,17 +44,27 @@ $(CALC)/libtmkin.a $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a: kin
 # The driver prints the release (--version).
 micc_main.o micc_main.san.o: MCFLAGS += $(VERSION_DEF)
 
+# The page's template and the renderer as byte arrays.
+micc_embed: micc_embed.c
+	$(CC) $(CFLAGS) $(WARN) $(CSTD) $(LDFLAGS) -o $@ $<
+
+micc_web.h: micc_embed $(WEB)
+	./micc_embed micc_replay_html replay.html micc_cell3d_js ../prolog/web/cell3d.js > $@.tmp
+	mv $@.tmp $@
+
+micc_html.o micc_html.san.o: micc_web.h
+
 %.o: %.c $(HDRS)
 	$(CC) $(MCFLAGS) -c -o $@ $<
 
 %.san.o: %.c $(HDRS)
 	$(CC) $(MCFLAGS) $(SAN) -c -o $@ $<
 
-micc: $(OBJS) micc_main.o micc_out.o download.o $(CALC)/libtmkin.a $(CALC)/libtmlink.a
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(OBJS) micc_main.o micc_out.o download.o $(DL_LIBS) $(CALC)/libtmkin.a -lm
+micc: $(OBJS) $(CMD_OBJS) $(CALC)/libtmkin.a $(CALC)/libtmlink.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(OBJS) $(CMD_OBJS) $(DL_LIBS) $(CALC)/libtmkin.a -lm
 
-micc-san: $(SANOBJS) micc_main.san.o micc_out.san.o download.san.o $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a
-	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $(SANOBJS) micc_main.san.o micc_out.san.o download.san.o $(DL_LIBS) $(CALC)/libtmkin-san.a -lm
+micc-san: $(SANOBJS) $(CMD_SANOBJS) $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a
+	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $(SANOBJS) $(CMD_SANOBJS) $(DL_LIBS) $(CALC)/libtmkin-san.a -lm
 
 micc_bench: $(OBJS) micc_bench.o $(CALC)/libtmkin.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(OBJS) micc_bench.o $(CALC)/libtmkin.a -lm
@@ -86,7 +105,7 @@ fuzz: micc_fuzz
 	  ./micc_fuzz -max_total_time=$(FUZZTIME) -max_len=4096 -timeout=5 fuzz-corpus
 
 clean:
-	rm -f *.o *.d micc micc-san micc_bench micc_fuzz
+	rm -f *.o *.d micc micc-san micc_bench micc_fuzz micc_embed micc_web.h micc_web.h.tmp
 	rm -rf fuzz-corpus crash-* leak-* timeout-* oom-*
 
 # Header dependencies, written by -MMD beside each object.

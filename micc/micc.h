@@ -14,6 +14,7 @@
 #include <stddef.h>
 
 #include "micc_buf.h"
+#include "micc_code.h"
 #include "micc_diag.h"
 
 /* Exit statuses of micc (and of micc_compile). */
@@ -26,6 +27,7 @@ typedef struct micc_result {
   micc_buf opcodes;     /* the opcode file (empty unless status is OK) */
   micc_diags diags;     /* every error, in the order found */
   size_t nsteps;        /* program steps */
+  micc_code code;       /* the steps themselves, poses and limits (for --html) */
   int status;           /* MICC_EXIT_OK or MICC_EXIT_ERRORS */
 } micc_result;
 

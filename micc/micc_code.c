@@ -26,7 +26,7 @@ void micc_code_free(micc_code *c)
   micc_code_init(c);
 }
 
-static micc_step *add_step(micc_code *c)
+micc_step *micc_code_add(micc_code *c)
 {
   if (c->n == c->cap) {
     size_t cap = c->cap ? c->cap * 2 : 128;
@@ -75,8 +75,10 @@ int micc_codegen(const micc_prog *prog, micc_code *code, micc_diags *diags)
     } else {
       pos.grip = s->kind == MICC_S_OPEN ? OPEN_WIDTH : s->value;
     }
-    if ((st = add_step(code)) == NULL)
+    if ((st = micc_code_add(code)) == NULL)
       break;
+    st->kind = s->kind;
+    st->placed = have_pos;
     st->pose = pos;
     st->speed = speed;
     st->line = s->line;

@@ -20,6 +20,8 @@
 #define MICC_SPEED_DEFAULT TM_SPEED_THESIS   /* 221, as in Appendix E */
 
 typedef struct micc_step {
+  micc_skind kind;            /* MOVE, OPEN or GRIP */
+  int placed;                 /* a MOVE came before: pose is a position */
   tm_pose pose;               /* where the arm goes */
   int speed;                  /* 0..240 */
   int line;                   /* the statement's first line */
@@ -39,6 +41,10 @@ typedef struct micc_code {
 
 void micc_code_init(micc_code *c);
 void micc_code_free(micc_code *c);
+
+/* A new zeroed step at the end (address c->n - 1), or NULL with c->nomem
+** set when memory ran out. */
+micc_step *micc_code_add(micc_code *c);
 
 /* Generate steps; returns the number of errors reported. */
 int micc_codegen(const micc_prog *prog, micc_code *code, micc_diags *diags);

@@ -21,7 +21,7 @@
 
 #include "micc_out.h"
 
-#define OUT_SLOTS 4          /* temporaries alive at once (micc has two) */
+#define OUT_SLOTS 4          /* temporaries alive at once (micc has three) */
 #define OUT_WHY   4352       /* room for a reason naming a path */
 
 static const char *const progname = "micc";   /* in every message */
@@ -213,10 +213,11 @@ static int out_mktemp(micc_out *o, char *why, size_t n)
 }
 
 int micc_out_open(micc_out *o, const char *what, const char *name,
-                  const struct stat *input, const micc_out *other)
+                  const struct stat *input, const micc_out *const *others)
 {
   char why[OUT_WHY];
   int rc;
+  const micc_out *other = NULL;
   memset(o, 0, sizeof *o);
   o->what = what;
   o->name = name;
@@ -230,7 +231,10 @@ int micc_out_open(micc_out *o, const char *what, const char *name,
     snprintf(why, sizeof why, "it is the input file");
     rc = 1;
   }
-  if (rc == 0 && other != NULL && out_same(o, other)) {
+  for (; rc == 0 && others != NULL && *others != NULL; others++)
+    if (out_same(o, *others))
+      other = *others;
+  if (rc == 0 && other != NULL) {
     snprintf(why, sizeof why, "it is the same file as the %s (%s)", other->what, other->name);
     rc = 1;
   }

@@ -25,7 +25,7 @@
 #include <sys/types.h>
 
 typedef struct micc_out {
-  const char *what;     /* "listing" or "opcodes", in messages */
+  const char *what;     /* "listing", "opcodes" or "page", in messages */
   const char *name;     /* the target as given; "-" = standard output */
   char *path;           /* the file replaced: name with every link resolved */
   char *tmp;            /* the temporary beside path; NULL once renamed or removed */
@@ -43,11 +43,12 @@ typedef struct micc_out {
 void micc_out_signals(void);
 
 /* Check the target NAME of output WHAT and create its temporary.  INPUT
-** is the input file's status (the output may not be that file); OTHER,
-** if not NULL, an output already opened that this one may not share a
-** file with.  Returns 0, or -1 after a message naming the file. */
+** is the input file's status (the output may not be that file); OTHERS,
+** if not NULL, a NULL-terminated list of outputs already opened that
+** this one may not share a file with.  Returns 0, or -1 after a message
+** naming the file. */
 int micc_out_open(micc_out *o, const char *what, const char *name,
-                  const struct stat *input, const micc_out *other);
+                  const struct stat *input, const micc_out *const *others);
 
 /* Write DATA into the temporary and rename it over the target (or write
 ** it to standard output).  Returns 0, or -1 after a message; the target

@@ -107,7 +107,7 @@ check "pos/steps126: 126 lines" [ "$(wc -l < "$T/s.opc")" -eq 126 ]
 check "usage: --help on stdout" grep -q '^usage: micc ' "$T/help.out"
 check "usage: --help writes nothing on stderr" [ ! -s "$T/help.err" ]
 check "usage: --help names every long option" \
-  [ "$(grep -o -- '--[a-z][a-z-]*' "$T/help.out" | sort -u | tr '\n' ' ')" = "--download --help --listing --opcodes --verbose --version " ]
+  [ "$(grep -o -- '--[a-z][a-z-]*' "$T/help.out" | sort -u | tr '\n' ' ')" = "--download --help --html --listing --opcodes --three --verbose --version " ]
 release=$(sed -n 's/^VERSION *:= *//p' "$HERE/../../config.mk")
 "$MICC" --version >"$T/version.out" 2>"$T/version.err"
 check "usage: --version is 'micc (RVG System) $release'" \
@@ -178,7 +178,7 @@ mkdir "$W"
 # a bounded run: a micc that opened a FIFO for writing would block forever
 tmo() { if command -v timeout >/dev/null 2>&1; then timeout 20 "$@"; else "$@"; fi; }
 # no temporary (TARGET.XXXXXX) in directory $1
-no_temps() { ! ls -A "$1" | grep -Eq '\.(lst|opc|LST|OPC|mic|out)\.[A-Za-z0-9]{6}$'; }
+no_temps() { ! ls -A "$1" | grep -Eq '\.(lst|opc|LST|OPC|mic|out|html)\.[A-Za-z0-9]{6}$'; }
 # the permission bits of $1 as ls shows them, e.g. -rw-r-----
 perms() { ls -ld "$1" | cut -c1-10; }
 empty_dir() { [ -d "$1" ] && [ -z "$(ls -A "$1")" ]; }
@@ -386,6 +386,80 @@ if timeout --preserve-status -s INT 5 true 2>/dev/null; then
   fi
 fi
 rm -rf "$W/k"
+
+# --- 6. --html: the replay page (its contents: tests/web/) --------------
+H=$T/html
+mkdir "$H"
+cp "$GOLD/appendix_c.mic" "$H/MOVES.MIC"
+(cd "$H" && "$MICC" --html replay.html MOVES.MIC) 2>"$H/err"
+check "html: golden -> 0" [ $? -eq 0 ]
+check "html: nothing on stderr" [ ! -s "$H/err" ]
+check "html: the page written" grep -q '<script type="application/json" id="rvg-program">' "$H/replay.html"
+check "html: only the page (no listing, no opcodes unless named)" absent "$H/MOVES.LST" "$H/MOVES.OPC"
+check "html: three.js inlined" grep -q 'REVISION="111"' "$H/replay.html"
+check "html: cell3d.js inlined" grep -q 'RVGCell = {' "$H/replay.html"
+check "html: no script loaded from anywhere" [ "$(grep -c '<script[^>]*src=' "$H/replay.html")" -eq 0 ]
+check "html: no temporary left" no_temps "$H"
+(cd "$H" && "$MICC" --html=r2.html -l r2.lst -o r2.opc MOVES.MIC) 2>"$H/err"
+check "html: with -l, -o -> 0" [ $? -eq 0 ]
+check "html: -l listing as without --html" cmp -s "$GOLD/appendix_d.lst" "$H/r2.lst"
+check "html: -o opcodes as without --html" cmp -s "$GOLD/appendix_e.opc" "$H/r2.opc"
+check "html: the same page with -l and -o" cmp -s "$H/replay.html" "$H/r2.html"
+# from the opcode file: the page alone
+cp "$GOLD/appendix_e.opc" "$H/MOVES.OPC"
+(cd "$H" && "$MICC" --html opc.html MOVES.OPC) 2>"$H/err"
+check "html: from MOVES.OPC -> 0" [ $? -eq 0 ]
+check "html: from MOVES.OPC: 42 steps" grep -q '"addr":41,' "$H/opc.html"
+check "html: from MOVES.OPC: no step 42" [ "$(grep -c '"addr":42,' "$H/opc.html")" -eq 0 ]
+(cd "$H" && "$MICC" --html opc2.html -l x.lst MOVES.OPC) 2>"$H/err"
+check "html: opcode file with -l -> 2" [ $? -eq 2 ]
+check "html: opcode file with -l: said why" grep -q "an opcode file is only replayed" "$H/err"
+check "html: opcode file with -l: nothing written" absent "$H/opc2.html" "$H/x.lst"
+printf '0,-8703,1,2,3,4,5,6\n1,-8703,1,2,x,4,5,6\n' > "$H/bad.opc"
+"$MICC" --html "$H/bad.html" "$H/bad.opc" 2>"$H/err"
+check "html: bad opcode file -> 1" [ $? -eq 1 ]
+check "html: bad opcode file: line and column" grep -q "bad.opc:2:13: syntax error: not an opcode line" "$H/err"
+check "html: bad opcode file: no page" absent "$H/bad.html"
+printf '0,-8703,1,2,3,4,5,6\n1,0,0,0,0,0,0,0\n2,-8703,1,2,3,4,5,6\n' > "$H/gap.opc"
+"$MICC" --html "$H/gap.html" "$H/gap.opc" 2>"$H/err"
+check "html: a step after an unused one -> 1" [ $? -eq 1 ]
+check "html: a step after an unused one: said" grep -q "gap.opc:3:1: program error: step 2 after the end of the program (step 1 is unused)" "$H/err"
+# steps the arm's limits reject: exit 1, the page still written, the steps marked
+printf 'MOVE (5, 0, 0, -90, 0, 0)\nMOVE (30, 0, 5, -90, 0, 0)\nGRIP (1)\nMOVE (5, 5, 0, -90, 0, 1)\n' > "$H/rej.mic"
+"$MICC" --html "$H/rej.html" "$H/rej.mic" 2>"$H/err"
+check "html: rejected steps -> 1" [ $? -eq 1 ]
+check "html: rejected steps: the page written" grep -q '"rejected":2}' "$H/rej.html"
+check "html: rejected steps: the reason" grep -q '"ok":false,"words":null,"reason":"beyond reach' "$H/rej.html"
+check "html: rejected steps: said so" grep -q "page written (2 steps marked rejected), no opcode file" "$H/err"
+# the page goes through the same checks as the other outputs
+mkfifo "$H/fifo.html"
+tmo "$MICC" --html "$H/fifo.html" "$H/MOVES.MIC" 2>"$H/err"
+check "html: FIFO page -> 2" [ $? -eq 2 ]
+check "html: FIFO page still a FIFO" [ -p "$H/fifo.html" ]
+check "html: FIFO page named" grep -q "page to $H/fifo.html: a FIFO, not a regular file" "$H/err"
+if mknod "$H/null" c 1 3 2>/dev/null; then
+  "$MICC" --html "$H/null" "$H/MOVES.MIC" 2>"$H/err"
+  check "html: character device page -> 2" [ $? -eq 2 ]
+  check "html: character device still one" [ -c "$H/null" ]
+  rm -f "$H/null"
+fi
+"$MICC" --html "$H/MOVES.MIC" "$H/MOVES.MIC" 2>"$H/err"
+check "html: page over the input -> 2" [ $? -eq 2 ]
+"$MICC" --html "$H/same" -l "$H/same" "$H/MOVES.MIC" 2>"$H/err"
+check "html: page over the listing -> 2" [ $? -eq 2 ]
+check "html: page over the listing: said" grep -q "it is the same file as the listing" "$H/err"
+# three.js missing: the path named, nothing written
+"$MICC" --html "$H/n3.html" --three "$H/nothree" "$H/MOVES.MIC" 2>"$H/err"
+check "html: no three.js -> 2" [ $? -eq 2 ]
+check "html: no three.js: the path named" grep -q "cannot read $H/nothree/three.min.js: No such file or directory" "$H/err"
+check "html: no three.js: no page, no temporary" absent "$H/n3.html"
+check "html: no three.js: no temporary" no_temps "$H"
+"$MICC" --three /usr "$H/MOVES.MIC" 2>"$H/err"
+check "html: --three without --html -> 2" [ $? -eq 2 ]
+printf '(* nothing *)\n' > "$H/none.mic"
+"$MICC" --html "$H/none.html" "$H/none.mic" 2>"$H/err"
+check "html: no steps -> not 0" [ $? -ne 0 ]
+check "html: no steps: no page" absent "$H/none.html"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
