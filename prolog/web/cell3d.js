@@ -50,16 +50,23 @@
     return new THREE.Color(c[0] * k / 255, c[1] * k / 255, c[2] * k / 255);
   }
 
-  /* True when this browser can make a WebGL context. */
+  /* True when this browser can make a WebGL context (asked once; the
+  ** probe's context is released at once). */
+  var hasGL = null;
   function webgl() {
     if (typeof global.THREE === 'undefined') return false;
+    if (hasGL !== null) return hasGL;
     try {
       var c = global.document.createElement('canvas');
-      return !!(global.WebGLRenderingContext &&
-                (c.getContext('webgl') || c.getContext('experimental-webgl')));
+      var gl = global.WebGLRenderingContext &&
+               (c.getContext('webgl') || c.getContext('experimental-webgl'));
+      hasGL = !!gl;
+      var lose = gl && gl.getExtension('WEBGL_lose_context');
+      if (lose) lose.loseContext();
     } catch (e) {
-      return false;
+      hasGL = false;
     }
+    return hasGL;
   }
 
   /* A text label as a sprite whose bottom sits a little above its anchor
@@ -302,7 +309,7 @@
     ** front: facing the robot, its left on the right; orbit: a
     ** perspective three-quarter view that the mouse turns and zooms. */
     function view(name) {
-      var target = toThree([7, 0, 2]);
+      var target = toThree([6, 0, 4]);
       if (name === 'top') {
         camera = ortho;
         ortho.up.set(1, 0, 0);
@@ -324,7 +331,7 @@
       } else if (name === 'orbit') {
         camera = persp;
         persp.up.set(0, 1, 0);
-        persp.position.copy(toThree([25, -18, 17]));
+        persp.position.copy(toThree([27, -21, 19]));
       } else {
         throw new Error('RVGCell.view: "' + name + '" is not top, side, front or orbit');
       }
