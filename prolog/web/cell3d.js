@@ -544,6 +544,7 @@
       animate: animate,
       view: view,
       viewName: function () { return mode; },
+      arm: function () { return { links: links, held: heldName }; },
       project: project,
       render: render,
       resize: resize,
