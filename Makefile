@@ -11,7 +11,8 @@ SWIPL   ?= swipl
 
 # Debian packages the build and the tests need (see README "Dependencies").
 DEB_PKGS := gcc make pkg-config swi-prolog-core swi-prolog-core-packages \
-            libserialport-dev check libcmocka-dev libedit-dev man-db groff-base
+            libserialport-dev check libcmocka-dev libedit-dev man-db groff-base \
+            libjs-three chromium python3
 DEB_FUZZ := clang libclang-rt-14-dev
 DEB_PKG_TOOLS := dpkg-dev debhelper fakeroot lintian
 
@@ -19,7 +20,7 @@ PARTS := calc micc rvg-c
 
 .PHONY: all deps deps-fuzz deps-deb test suites run bench install install-dev \
         uninstall clean fuzz fuzz-long deb deb-test $(PARTS) \
-        $(addprefix suite-,static hygiene prolog $(PARTS) man install dialogue)
+        $(addprefix suite-,static hygiene prolog $(PARTS) web man install dialogue)
 
 all: $(PARTS)
 
@@ -65,7 +66,7 @@ test:
 	else echo "make test: FAILED (see the suites marked FAILED above)"; exit 1; fi
 
 # Longest first, so that two at a time finish together.
-suites: $(addprefix suite-,rvg-c prolog micc calc man install dialogue hygiene static)
+suites: $(addprefix suite-,rvg-c prolog micc calc web man install dialogue hygiene static)
 
 # One suite: run it, then check /dev/null, naming the suite.
 define suite
@@ -83,6 +84,8 @@ suite-prolog:
 	$(call suite,planner (tests/prolog),$(SWIPL) --on-error=status -q -g main -t halt tests/prolog/run.pl)
 $(addprefix suite-,$(PARTS)):
 	$(call suite,$(@:suite-%=%),$(MAKE) --no-print-directory -C $(@:suite-%=%) test)
+suite-web:
+	$(call suite,web (tests/web),sh tests/web/run.sh)
 suite-man:
 	$(call suite,man pages,sh tests/man.sh)
 # The dialogues (tests/dialogue/): SHRDLU's 44 turns on tests/worlds/shrdlu.pl
