@@ -9,7 +9,7 @@ stayed on the machine (file:, data:, blob:, about:, or 127.0.0.1 /
 localhost) and that the console had no errors.  Use:
 
     import cdp
-    with cdp.Browser(width=1000, height=700) as b:
+    with cdp.Browser(width=1000, height=700) as b:     # args=[more flags]
         b.open("file:///tmp/page.html#step=3")    # waits for the load event
         b.wait("document.body.dataset.ready === 'yes'")
         b.eval("rvgReplay.go(5)")
@@ -61,7 +61,7 @@ class Error(Exception):
 class Browser:
     """One headless Chromium with one page, attached over the pipe."""
 
-    def __init__(self, width=1000, height=700, timeout=30.0):
+    def __init__(self, width=1000, height=700, timeout=30.0, args=()):
         self.timeout = timeout
         self.width, self.height = width, height
         self.profile = tempfile.mkdtemp(prefix="rvg-chromium.")
@@ -86,7 +86,7 @@ class Browser:
                 "--no-default-browser-check", "--mute-audio",
                 # WebGL on the CPU (SwiftShader): the pages are our own
                 "--enable-unsafe-swiftshader",
-                "--window-size=%d,%d" % (width, height), "about:blank"]
+                "--window-size=%d,%d" % (width, height)] + list(args) + ["about:blank"]
         self.log = open(os.path.join(self.profile, "stderr"), "wb")
         self.proc = subprocess.Popen(args, stdin=subprocess.DEVNULL, stdout=self.log,
                                      stderr=self.log, preexec_fn=child, close_fds=False)

@@ -15,7 +15,8 @@
    when the fragment changes; screenshots at two steps differ where the
    arm is (at the wrist's projected place in each) and not at a table
    corner far from it; the next button animates to the next step; a
-   rejected step is shown as such.
+   rejected step is shown as such.  Without WebGL (--disable-3d-apis) the
+   page draws its flat side and top view instead, and still steps.
 3. cell3d.js alone on fixture parts (tests/web/cell3d_fixture.js): in the
    top and orbit views the pixel at project() of each part's top centre
    is its colour (an unknown colour grey), a rolled part covers its
@@ -248,6 +249,29 @@ def replay_in_browser(b, t, d):
           b.eval("JSON.stringify(rvgReplay.program.steps[0].frames[12].tip)") == json.dumps([5, 0, 5]).replace(" ", ""))
 
 
+def replay_without_webgl(t):
+    """The replay page where the browser has no WebGL: the flat view, still stepped."""
+    with cdp.Browser(width=1000, height=700, args=["--disable-3d-apis"]) as b:
+        b.open("file://" + os.path.join(t, "replay.html") + "#step=3")
+        b.wait("document.body.dataset.ready === 'yes'")
+        check("no WebGL: RVGCell.webgl() says so", b.eval("RVGCell.webgl()") is False)
+        check("no WebGL: the flat view instead", b.eval("getComputedStyle(document.getElementById('flat')).display") == "block")
+        b.frame()
+        a = b.screenshot()
+        b.eval("document.getElementById('next').click()")
+        b.eval("location.hash = 'step=24'")
+        b.wait("document.body.dataset.step === '24'")
+        b.frame()
+        c = b.screenshot()
+        diff = sum(1 for y in range(0, 560, 4) for x in range(0, 590, 4) if a.rgb(x, y) != c.rgb(x, y))
+        check("no WebGL: the flat arm moves between steps 3 and 24", diff > 20, diff)
+        check("no WebGL: stepped, the highlight follows",
+              b.eval("document.querySelector('#listing .cur').textContent").split(" ")[1] == "24")
+        errs = b.errors()
+        check("no WebGL: no console errors", not errs, errs[:5])
+        check("no WebGL: no request left the machine", not b.offsite(), b.offsite())
+
+
 # -- 3. cell3d.js alone ---------------------------------------------------
 def fixture_page(micc, t):
     """The fixture page, self-contained, with links for the pose (3,-10,2,-90,0,1.5) from micc."""
@@ -366,6 +390,8 @@ def main():
             off = b.offsite()
             check("no request left the machine", not off, off[:5])
             check("the pages were seen loading", len(b.requests) >= 4, b.requests)
+        if d is not None:
+            replay_without_webgl(t)
     except cdp.Error as e:
         check("the browser answered", False, e)
     finally:
