@@ -33,6 +33,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 sys.dont_write_bytecode = True   # no __pycache__ in the tree
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -216,8 +217,8 @@ def replay_in_browser(b, t, d):
     b.eval("document.getElementById('speed').value = '0.5'")
     b.eval("document.getElementById('next').click()")
     check("replay: next goes to step 10", b.eval("document.body.dataset.step") == "10")
-    tips = []
-    for _ in range(40):
+    tips, until = [], time.time() + 15
+    while time.time() < until:
         tips.append(b.eval("rvgReplay.cell.arm().links.grip"))
         if tips[-1] == d["steps"][10]["frames"][-1]["grip"]:
             break
