@@ -5,8 +5,9 @@
 #   test    golden test (Appendix C -> D, E), negative corpus, usage and
 #           where-micc-writes tests (refusals, links, modes, signals), both builds
 #   bench   MIC lines/s on a large generated program; IK solves/s
-#   fuzz    libFuzzer on the whole compiler for FUZZTIME seconds (60); any
-#           sanitizer report, undefined behaviour included, stops it
+#   fuzz    libFuzzer on the whole compiler for FUZZTIME seconds (60), the
+#           opcode reader and the replay page included; any sanitizer
+#           report, undefined behaviour included, stops it
 #
 # micc --html's page is built from micc/replay.html and the renderer
 # ../prolog/web/cell3d.js, turned into the generated header micc_web.h
@@ -69,8 +70,8 @@ micc-san: $(SANOBJS) $(CMD_SANOBJS) $(CALC)/libtmkin-san.a $(CALC)/libtmlink.a
 micc_bench: $(OBJS) micc_bench.o $(CALC)/libtmkin.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(OBJS) micc_bench.o $(CALC)/libtmkin.a -lm
 
-micc_fuzz: $(SRCS) micc_fuzz.c $(HDRS) $(CALC)/tm_kin.c
-	$(FUZZCC) $(FUZZSAN) $(CSTD) -I$(CALC) -o $@ $(SRCS) micc_fuzz.c $(CALC)/tm_kin.c -lm
+micc_fuzz: $(SRCS) micc_opc.c micc_html.c micc_fuzz.c $(HDRS) micc_web.h $(CALC)/tm_kin.c
+	$(FUZZCC) $(FUZZSAN) $(CSTD) -I$(CALC) -o $@ $(SRCS) micc_opc.c micc_html.c micc_fuzz.c $(CALC)/tm_kin.c -lm
 
 # Both builds run every test, at the same time (each run has its own
 # scratch folder); their outputs are printed one after the other and the
