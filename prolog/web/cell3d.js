@@ -425,16 +425,31 @@
     /* What the arm holds: the named part (or the part whose "on" is
     ** "gripper"), its bottom centre at the fingertips, its up along the
     ** hand away from the tip, its width across the jaws. */
+    var heldObj = null, heldOf = null;   /* the held part's drawing, and its part */
+    function dropHeld() {
+      if (heldObj) { heldGroup.remove(heldObj); dispose(heldObj); }
+      heldObj = null;
+      heldOf = null;
+    }
     function placeHeld() {
-      heldGroup.children.slice().forEach(function (o) { heldGroup.remove(o); dispose(o); });
-      parts.forEach(function (p) { partMeshes[p.name].visible = true; });
+      parts.forEach(function (q) { partMeshes[q.name].visible = true; });
       var name = heldName;
       if (name === null || name === undefined) {
         for (var i = 0; i < parts.length; i++) if (parts[i].on === 'gripper') { name = parts[i].name; break; }
       }
       var p = typeof name === 'string' ? findPart(name) : (name && name.size ? name : null);
-      if (!p || !links) return;
+      if (!p || !links) { dropHeld(); return; }
       if (partMeshes[p.name]) partMeshes[p.name].visible = false;
+      if (heldOf !== p) {                 /* built once per part, moved per frame */
+        dropHeld();
+        var s = partSize(p);
+        heldObj = box([s.L, s.W, s.H], partColour(p));
+        var l = label(String(p.name), 0.6);
+        l.position.set(0, s.H + 0.05, 0);
+        heldObj.add(l);
+        heldOf = p;
+        heldGroup.add(heldObj);
+      }
       var tip = toThree(links.tip), wrist = toThree(links.wrist);
       var up = new THREE.Vector3().subVectors(wrist, tip).normalize();
       var across = new THREE.Vector3().subVectors(toThree(links.fingers[0]), toThree(links.fingers[1]));
@@ -447,14 +462,8 @@
       ** -across (three's z is the planner's -y); x = y cross z. */
       var fwd = new THREE.Vector3().crossVectors(across, up);
       var basis = new THREE.Matrix4().makeBasis(fwd, up, across.clone().negate());
-      var s = partSize(p);
-      var g = box([s.L, s.W, s.H], partColour(p));
-      var l = label(String(p.name), 0.6);
-      l.position.set(0, s.H + 0.05, 0);
-      g.add(l);
-      g.quaternion.setFromRotationMatrix(basis);
-      g.position.copy(tip);
-      heldGroup.add(g);
+      heldObj.quaternion.setFromRotationMatrix(basis);
+      heldObj.position.copy(tip);
     }
 
     function setArm(l, held) {
