@@ -271,6 +271,13 @@ def replay_without_webgl(t):
         errs = b.errors()
         check("no WebGL: no console errors", not errs, errs[:5])
         check("no WebGL: no request left the machine", not b.offsite(), b.offsite())
+        # the check itself: a page that does reach out is caught, and the
+        # name resolves to nothing
+        b.open("about:blank")
+        r = b.eval("fetch('http://rvg-offsite.example/x').then(() => 'answered', () => 'failed')")
+        check("control: a request off the machine fails (no name resolves)", r == "failed", r)
+        check("control: and is caught by the check",
+              "http://rvg-offsite.example/x" in b.offsite(), b.offsite())
 
 
 # -- 3. cell3d.js alone ---------------------------------------------------
