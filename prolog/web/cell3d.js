@@ -417,6 +417,20 @@
       render();
     }
 
+    /* A path through the cell (the fingertips' way through a program): a
+    ** thin cyan line; null or [] removes it. */
+    var pathLine = null;
+    function setPath(points) {
+      if (pathLine) { scene.remove(pathLine); dispose(pathLine); pathLine = null; }
+      if (points === null || points === undefined || points.length === 0) { render(); return; }
+      if (!Array.isArray(points) || !points.every(finite3))
+        throw new Error('RVGCell.setPath: points is not an array of [x,y,z]');
+      pathLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points.map(toThree)),
+        new THREE.LineBasicMaterial({ color: 0x4dd0e1 }));
+      scene.add(pathLine);
+      render();
+    }
+
     function findPart(name) {
       for (var i = 0; i < parts.length; i++) if (parts[i].name === name) return parts[i];
       return null;
@@ -550,6 +564,7 @@
       setParts: setParts,
       setArm: function (l, held) { anim++; setArm(l, held); },
       setStacks: setStacks,
+      setPath: setPath,
       animate: animate,
       view: view,
       viewName: function () { return mode; },
