@@ -7,7 +7,7 @@ and refuses anything else (16-bit, interlaced) with a ValueError naming the
 file.  Use:
 
     import png
-    img = png.read("shot.png")        # img.width, img.height
+    img = png.read("shot.png")        # img.width, img.height (rows decoded lazily)
     r, g, b = img.rgb(x, y)           # a pixel, 0..255
     png.near(img.rgb(x, y), (210, 35, 35), 40)   # within 40 per channel
 """
@@ -19,18 +19,44 @@ _CHANNELS = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}
 
 
 class Image:
-    """A decoded image: width, height, and rows of (r, g, b, a) tuples."""
+    """A decoded image: width, height; pixels read with rgb(x, y).
 
-    def __init__(self, width, height, rows):
+    Rows are unfiltered when first asked for (each needs the one above),
+    so reading a few pixels near the top of a large image is cheap."""
+
+    def __init__(self, width, height, channels, palette, raw, name):
         self.width = width
         self.height = height
-        self.rows = rows
+        self._n = channels
+        self._palette = palette
+        self._raw = raw
+        self._name = name
+        self._rows = []
+
+    def _row(self, y):
+        n, stride = self._n, self.width * self._n
+        while len(self._rows) <= y:
+            k = len(self._rows)
+            prev = self._rows[-1] if self._rows else bytearray(stride)
+            self._rows.append(_unfilter(self._raw, k, stride, n, prev, self._name))
+        return self._rows[y]
 
     def rgb(self, x, y):
         """The (r, g, b) of pixel x, y (rounded to ints, clipped to the image)."""
         x = min(max(int(round(x)), 0), self.width - 1)
         y = min(max(int(round(y)), 0), self.height - 1)
-        return self.rows[y][x][:3]
+        row, n = self._row(y), self._n
+        if self._palette is not None:
+            return self._palette[row[x]]
+        if n <= 2:
+            v = row[x * n]
+            return (v, v, v)
+        return tuple(row[x * n:x * n + 3])
+
+    @property
+    def rows(self):
+        """Every row as a list of (r, g, b) tuples (decodes the whole image)."""
+        return [[self.rgb(x, y) for x in range(self.width)] for y in range(self.height)]
 
 
 def _paeth(a, b, c):
@@ -73,40 +99,34 @@ def decode(data, name="<png>"):
     stride = w * n
     if len(raw) != h * (stride + 1):
         raise ValueError("%s: image data is %d bytes, expected %d" % (name, len(raw), h * (stride + 1)))
-    rows, prev = [], bytearray(stride)
-    for y in range(h):
-        f = raw[y * (stride + 1)]
-        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        if f == 1:
-            for i in range(n, stride):
-                line[i] = (line[i] + line[i - n]) & 255
-        elif f == 2:
-            for i in range(stride):
-                line[i] = (line[i] + prev[i]) & 255
-        elif f == 3:
-            for i in range(stride):
-                left = line[i - n] if i >= n else 0
-                line[i] = (line[i] + ((left + prev[i]) >> 1)) & 255
-        elif f == 4:
-            for i in range(stride):
-                left = line[i - n] if i >= n else 0
-                upleft = prev[i - n] if i >= n else 0
-                line[i] = (line[i] + _paeth(left, prev[i], upleft)) & 255
-        elif f != 0:
-            raise ValueError("%s: row %d has unknown filter %d" % (name, y, f))
-        prev = line
-        if ctype == 2:
-            px = [(line[i], line[i + 1], line[i + 2], 255) for i in range(0, stride, 3)]
-        elif ctype == 6:
-            px = [tuple(line[i:i + 4]) for i in range(0, stride, 4)]
-        elif ctype == 0:
-            px = [(v, v, v, 255) for v in line]
-        elif ctype == 4:
-            px = [(line[i], line[i], line[i], line[i + 1]) for i in range(0, stride, 2)]
-        else:
-            px = [palette[v] + (255,) for v in line]
-        rows.append(px)
-    return Image(w, h, rows)
+    return Image(w, h, n, palette if ctype == 3 else None, raw, name)
+
+
+def _unfilter(raw, y, stride, n, prev, name):
+    """Row y of the image data with its filter undone."""
+    f = raw[y * (stride + 1)]
+    line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    if f == 0:
+        return line
+    if f == 1:
+        for i in range(n, stride):
+            line[i] = (line[i] + line[i - n]) & 255
+    elif f == 2:
+        return bytearray((a + b) & 255 for a, b in zip(line, prev))
+    elif f == 3:
+        for i in range(stride):
+            left = line[i - n] if i >= n else 0
+            line[i] = (line[i] + ((left + prev[i]) >> 1)) & 255
+    elif f == 4:
+        for i in range(stride):
+            left = line[i - n] if i >= n else 0
+            upleft = prev[i - n] if i >= n else 0
+            p = left + prev[i] - upleft
+            pa, pb, pc = abs(p - left), abs(p - prev[i]), abs(p - upleft)
+            line[i] = (line[i] + (left if pa <= pb and pa <= pc else prev[i] if pb <= pc else upleft)) & 255
+    else:
+        raise ValueError("%s: row %d has unknown filter %d" % (name, y, f))
+    return line
 
 
 def read(path):
