@@ -2,6 +2,7 @@
 
     python3 tests/web/test_web.py MICC
 
+0. png.py decodes an image made here with each of the five PNG filters.
 1. Data (no browser): micc --html on the thesis's program (Appendix C as
    MOVES.MIC) embeds the listing line for line as Appendix D, 42 steps
    whose words are Appendix E's, whose listing rows are the lines with
@@ -74,6 +75,49 @@ def near(a, b, tol):
 def run(args, cwd):
     return subprocess.run(args, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           universal_newlines=True)
+
+
+# -- 0. the PNG decoder -----------------------------------------------------
+def png_bytes(w, h, px, filters):
+    """An 8-bit RGB PNG of px[y][x] = (r, g, b), row y filtered with filters[y % len]."""
+    import struct
+    import zlib
+
+    def paeth(a, b, c):
+        p = a + b - c
+        pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+        return a if pa <= pb and pa <= pc else b if pb <= pc else c
+    raw, prev = bytearray(), bytes(w * 3)
+    for y in range(h):
+        line = bytes(v for p in px[y] for v in p)
+        f = filters[y % len(filters)]
+        out = bytearray()
+        for i, v in enumerate(line):
+            a = line[i - 3] if i >= 3 else 0
+            c = prev[i - 3] if i >= 3 else 0
+            pred = [0, a, prev[i], (a + prev[i]) >> 1, paeth(a, prev[i], c)][f]
+            out.append((v - pred) & 255)
+        raw += bytes([f]) + out
+        prev = line
+
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(bytes(raw))) + chunk(b"IEND", b""))
+
+
+def test_png():
+    w, h = 7, 10
+    px = [[((x * 37 + y * 11) % 256, (x * y * 53) % 256, (255 - x * 29 - y) % 256) for x in range(w)]
+          for y in range(h)]
+    img = png.decode(png_bytes(w, h, px, [0, 1, 2, 3, 4]), "made")
+    got = [[img.rgb(x, y) for x in range(w)] for y in range(h)]
+    check("png.py: all five filters decode to the pixels encoded", got == px and (img.width, img.height) == (w, h))
+    try:
+        png.decode(b"GIF89a", "x.gif")
+        check("png.py: not a PNG is refused", False)
+    except ValueError as e:
+        check("png.py: not a PNG is refused, naming the file", "x.gif" in str(e), e)
 
 
 # -- 1. the data ---------------------------------------------------------
@@ -386,6 +430,7 @@ def main():
     micc = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "micc", "micc"))
     t = tempfile.mkdtemp(prefix="rvg-web.")
     try:
+        test_png()
         d = test_data(micc, t)
         with cdp.Browser(width=1000, height=700) as b:
             if d is not None:
