@@ -92,6 +92,7 @@ bench: micc_bench micc
 	./micc -l bench-large.lst -o bench-large.opc bench-large.mic || exit 1; \
 	t1=$$(date +%s.%N); \
 	echo "$$n $$t0 $$t1" | awk '{ printf "micc bench: binary, files included: %d lines in %.3f s = %.0f lines/s\n", $$1, $$3 - $$2, $$1 / ($$3 - $$2) }'
+	@./micc_bench --rss ./micc bench-large.mic
 	@rm -f bench-large.mic bench-large.lst bench-large.opc
 
 fuzz: micc_fuzz

@@ -32,6 +32,7 @@ int micc_compile(const char *src, size_t len, micc_result *r)
     micc_diag_add(&r->diags, MICC_PROGRAM, 0, 0,
                   "no program steps: the file holds no MOVE, OPEN or GRIP");
   r->nsteps = r->code.n;
+  micc_prog_free(&prog);                /* the points are not needed again */
   micc_listing(src, len, &r->code, &r->diags, &r->listing);
   if (r->diags.total == 0)
     micc_code_opcodes(&r->code, &r->opcodes);

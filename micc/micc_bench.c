@@ -11,11 +11,18 @@
 **     lines).
 ** With an argument FILE, also writes the large program there so that
 ** the Makefile can time the micc binary on it, file I/O included.
+** `micc_bench --rss MICC FILE` runs MICC on FILE (listing and opcodes
+** into a temporary directory) and prints its peak resident memory as a
+** ratio to FILE's size: the goal is at most 3x.
 */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "micc.h"
 
@@ -93,9 +100,42 @@ static double run(const char *name, const micc_buf *src, long lines, double secs
   return lines * rounds / (t1 - t0);
 }
 
+/* The peak resident memory of micc compiling path, against its size. */
+static int rss(const char *micc, const char *path)
+{
+  char dir[] = "/tmp/micc-bench-XXXXXX", lst[64], opc[64];
+  struct stat st;
+  struct rusage ru;
+  int status;
+  pid_t pid;
+  if (stat(path, &st) != 0 || mkdtemp(dir) == NULL) {
+    perror(path);
+    return 1;
+  }
+  snprintf(lst, sizeof lst, "%s/b.lst", dir);
+  snprintf(opc, sizeof opc, "%s/b.opc", dir);
+  if ((pid = fork()) == 0) {
+    execl(micc, micc, "-l", lst, "-o", opc, path, (char *)NULL);
+    _exit(127);
+  }
+  if (pid < 0 || wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    fprintf(stderr, "micc_bench: %s %s failed\n", micc, path);
+    return 1;
+  }
+  unlink(lst);
+  unlink(opc);
+  rmdir(dir);
+  printf("micc bench: peak memory %.1f MB for a %.1f MB source = %.2fx its size (goal: at most 3x)\n",
+         ru.ru_maxrss / 1024.0, st.st_size / 1048576.0, ru.ru_maxrss * 1024.0 / (double)st.st_size);
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   micc_buf small, large;
+  if (argc == 4 && strcmp(argv[1], "--rss") == 0)
+    return rss(argv[2], argv[3]);
   long ls, ll;
   micc_buf_init(&small);
   micc_buf_init(&large);

@@ -50,6 +50,26 @@ fail:
   return 0;
 }
 
+int micc_buf_reserve(micc_buf *b, size_t more)
+{
+  size_t need, cap;
+  char *p;
+  if (b->failed)
+    return 0;
+  if (more > (size_t)-1 / 2 - b->n)
+    return 0;
+  need = b->n + more + 1;
+  if (need <= b->cap)
+    return 1;
+  cap = need;
+  p = realloc(b->p, cap);
+  if (p == NULL)
+    return 0;
+  b->p = p;
+  b->cap = cap;
+  return 1;
+}
+
 void micc_buf_add(micc_buf *b, const char *s, size_t n)
 {
   if (n == 0 || !reserve(b, n))

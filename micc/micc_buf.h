@@ -21,6 +21,9 @@ typedef struct micc_buf {
 
 void micc_buf_init(micc_buf *b);
 void micc_buf_free(micc_buf *b);
+/* Room for `more` bytes beyond what b holds, allocated at once (a caller
+** that knows the final size saves the doubling's copies); 0 on failure. */
+int micc_buf_reserve(micc_buf *b, size_t more);
 void micc_buf_add(micc_buf *b, const char *s, size_t n);
 void micc_buf_adds(micc_buf *b, const char *s);
 void micc_buf_addc(micc_buf *b, char c);

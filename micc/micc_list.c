@@ -33,6 +33,15 @@ void micc_listing(const char *src, size_t len, const micc_code *code,
   size_t pos = 0, step = 0;
   int line = 0, k = 0;
   micc_diag_order(ds, order);
+  {
+    /* The listing's size is known closely: the source, and per line two
+    ** numbers and two spaces; errors are few (MICC_DIAG_MAX).  One
+    ** allocation, so a large program is not copied as the buffer grows. */
+    size_t lines = 1;
+    const char *q = src, *e = src + len;
+    while ((q = memchr(q, '\n', (size_t)(e - q))) != NULL) { lines++; q++; }
+    (void)micc_buf_reserve(out, len + lines * 24 + (size_t)(ds->n + 2) * 160 + 64);
+  }
   micc_buf_adds(out, "Line Addr Source\n");
   while (pos < len) {
     const char *nl = memchr(src + pos, '\n', len - pos);

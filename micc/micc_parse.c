@@ -37,6 +37,7 @@ void micc_prog_free(micc_prog *p)
 {
   free(p->s);
   free(p->pt);
+  free(p->idx);
   micc_prog_init(p);
 }
 
@@ -83,22 +84,30 @@ static uint32_t hash_name(const char *s, size_t n)
   return h;
 }
 
-static micc_point *slot(micc_point *tab, size_t cap, const char *name, size_t len)
+/* The index slot for name: the one holding it, or the free one where it
+** would go.  The points themselves are a dense array (96 bytes each, no
+** empty slots); the table holds only 4-byte indices, so a program of many
+** points costs little more than the points. */
+static uint32_t *slot(const micc_prog *prog, const uint32_t *idx, size_t cap,
+                      const char *name, size_t len)
 {
   size_t i = hash_name(name, len) & (cap - 1);
-  while (tab[i].name[0] != '\0' &&
-         !(strlen(tab[i].name) == len && strncasecmp(tab[i].name, name, len) == 0))
+  while (idx[i] != 0) {
+    const micc_point *p = &prog->pt[idx[i] - 1];
+    if (strlen(p->name) == len && strncasecmp(p->name, name, len) == 0)
+      break;
     i = (i + 1) & (cap - 1);
-  return &tab[i];
+  }
+  return (uint32_t *)&idx[i];
 }
 
 const micc_point *micc_prog_point(const micc_prog *prog, const char *name, size_t len)
 {
-  micc_point *p;
-  if (prog->cappt == 0 || len == 0 || len > MICC_TOKEN_MAX)
+  uint32_t *s;
+  if (prog->capidx == 0 || len == 0 || len > MICC_TOKEN_MAX)
     return NULL;
-  p = slot(prog->pt, prog->cappt, name, len);
-  return p->name[0] ? p : NULL;
+  s = slot(prog, prog->idx, prog->capidx, name, len);
+  return *s ? &prog->pt[*s - 1] : NULL;
 }
 
 /* Insert a new point (the caller checked it is not there); 0 on no memory. */
@@ -107,24 +116,35 @@ static int add_point(micc_prog *prog, const char *name, size_t len, const tm_pos
 {
   micc_point *p;
   size_t i;
-  if ((prog->npt + 1) * 2 > prog->cappt) {
+  if (prog->npt >= UINT32_MAX - 1)
+    return 0;
+  if (prog->npt == prog->cappt) {
     size_t cap = prog->cappt ? prog->cappt * 2 : 64;
-    micc_point *tab = calloc(cap, sizeof *tab);
-    if (tab == NULL)
+    micc_point *pt = realloc(prog->pt, cap * sizeof *pt);
+    if (pt == NULL)
       return 0;
-    for (i = 0; i < prog->cappt; i++)
-      if (prog->pt[i].name[0])
-        *slot(tab, cap, prog->pt[i].name, strlen(prog->pt[i].name)) = prog->pt[i];
-    free(prog->pt);
-    prog->pt = tab;
+    prog->pt = pt;
     prog->cappt = cap;
   }
-  p = slot(prog->pt, prog->cappt, name, len);
+  if ((prog->npt + 1) * 2 > prog->capidx) {
+    size_t cap = prog->capidx ? prog->capidx * 2 : 128;
+    uint32_t *idx = calloc(cap, sizeof *idx);
+    if (idx == NULL)
+      return 0;
+    for (i = 0; i < prog->npt; i++)
+      *slot(prog, idx, cap, prog->pt[i].name, strlen(prog->pt[i].name)) = (uint32_t)(i + 1);
+    free(prog->idx);
+    prog->idx = idx;
+    prog->capidx = cap;
+  }
+  p = &prog->pt[prog->npt];
+  memset(p, 0, sizeof *p);
   for (i = 0; i < len; i++)
     p->name[i] = (char)toupper((unsigned char)name[i]);
   p->name[len] = '\0';
   p->pose = *pose;
   p->line = line;
+  *slot(prog, prog->idx, prog->capidx, p->name, len) = (uint32_t)(prog->npt + 1);
   prog->npt++;
   return 1;
 }

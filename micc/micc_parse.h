@@ -12,6 +12,7 @@
 #define micc_parse_h
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "micc_diag.h"
 #include "micc_lex.h"
@@ -48,9 +49,11 @@ typedef struct micc_prog {
   micc_stmt *s;          /* statements in source order */
   size_t n;              /* number of statements */
   size_t cap;            /* allocated */
-  micc_point *pt;        /* point table: open addressing on the name */
+  micc_point *pt;        /* points in definition order (dense) */
   size_t npt;            /* points defined */
-  size_t cappt;          /* table size, a power of two (0 = none yet) */
+  size_t cappt;          /* room in pt */
+  uint32_t *idx;         /* open addressing on the name: 1 + index in pt, 0 free */
+  size_t capidx;         /* idx slots, a power of two (0 = none yet) */
   size_t nsteps;         /* statements that take a step (MOVE, OPEN, GRIP) */
   int nomem;             /* an allocation failed: the program is incomplete */
   int stopped;           /* MICC_STEPS_MAX reached: the rest was not read */
