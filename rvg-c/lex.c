@@ -59,10 +59,15 @@ int rvg_lex_rehash(rvg_lexicon *x)
   x->hash = h;
   x->hsize = size;
   x->maxwords = 1;
+  memset(x->ncls, 0, sizeof x->ncls);
   for (int i = 0; i < x->n; i++) {
     rvg_entry *e = &x->e[i];
     e->next = -1;
-    if (e->cls != RVG_CLASS_NONE) continue;
+    if (e->cls != RVG_CLASS_NONE) {      /* a class: looked up by its list */
+      if (e->cls > 0 && e->cls < RVG_NCLASS && x->ncls[e->cls] < 16)
+        x->clsent[e->cls][x->ncls[e->cls]++] = i;
+      continue;
+    }
     int words = 1;
     for (const char *c = e->spelling; *c; c++) if (*c == '_' && c != e->spelling && c[1]) words++;
     if (words > x->maxwords) x->maxwords = words;
@@ -458,8 +463,7 @@ int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
           : is_name_word(word) ? RVG_CLASS_NAME : is_file_word(word) ? RVG_CLASS_FILE
           : is_new_word(word) ? RVG_CLASS_NEW : RVG_CLASS_NONE;
   if (cls != RVG_CLASS_NONE)
-    for (int i = 0; i < x->n && out->n < 16; i++)
-      if (x->e[i].cls == cls) out->idx[out->n++] = i;
+    for (int k = 0; k < x->ncls[cls] && out->n < 16; k++) out->idx[out->n++] = x->clsent[cls][k];
   if (cls == RVG_CLASS_NAME && out->n && (word[0] == '\'' || word[0] == '"')) {
     snprintf(out->stem, sizeof out->stem, "%.*s", (int)(strlen(word) - 2), word + 1);
   }

@@ -14,7 +14,8 @@ enum rvg_class {                     /* token classes (extension) */
   RVG_CLASS_COORD,                   /* [8,0,0], (8, 0, 0), 8 0 0 */
   RVG_CLASS_NAME,                    /* an unknown name with a digit: part4 */
   RVG_CLASS_FILE,                    /* a file name: cell.svg, /tmp/x.svg */
-  RVG_CLASS_NEW                      /* a word no entry spells: tower, superblock */
+  RVG_CLASS_NEW,                     /* a word no entry spells: tower, superblock */
+  RVG_NCLASS                         /* (how many classes) */
 };
 
 enum {                               /* morphology flags (extension) */
@@ -54,6 +55,8 @@ typedef struct rvg_lexicon {
   int *mlen;                         /* their lengths */
   int *hash;                         /* open-addressing table of entry idx */
   int hsize;                         /* its size (power of two) */
+  int clsent[RVG_NCLASS][16];        /* the entries of each token class */
+  int ncls[RVG_NCLASS];              /* how many (file order, at most 16) */
   int extended;                      /* uses any extension: robot tokenizer */
   int maxwords;                      /* longest multiword spelling */
   char *head;                        /* comments before the first line */
