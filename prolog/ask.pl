@@ -17,7 +17,8 @@
           [ ask_yes_no/2,                 % +Mode, +Prompt
             ask_rehearsal/3,              % +Mode, :Goal, -Questions
             ask_with_answers/2,           % +Answers, :Goal
-            ask_set_reader/1              % :Reader
+            ask_set_reader/1,             % :Reader
+            ask_reader/1                  % -Reader
           ]).
 
 :- meta_predicate ask_rehearsal(+, 0, -), ask_with_answers(+, 0), ask_set_reader(2).
@@ -30,6 +31,12 @@
 %   or end_of_file.  Without one, user_input is read.
 ask_set_reader(R) :-
     retractall(reader(_)), assertz(reader(R)).
+
+%!  ask_reader(-Reader) is det.
+%
+%   The reader set by ask_set_reader/1, or `none` (user_input is read).
+ask_reader(R) :-
+    (   reader(R0) -> R = R0 ; R = none ).
 
 %!  ask_rehearsal(+Mode, :Goal, -Questions) is semidet.
 %

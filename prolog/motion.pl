@@ -39,6 +39,8 @@
                                      clause: the line as typed, the clause's
                                      words, its planner goals; and
       request_ended(Status)          it ended, Status ok|failed
+      motion_started(From, To, Speed) the actuator is about to move the arm
+                                     (offline too; never in a rehearsal)
       moved(From, To, Held)          the arm moved
       opened(From, To)               the gripper opened (MIC `open`)
       gripped(From, To, Width)       the gripper closed on Width (MIC `grip`)
@@ -116,6 +118,7 @@ motion_actuate(_, _, _, ok) :- rehearsing, !.
 motion_actuate(_, _, _, interrupted) :-
     stop_check(G), catch(G, _, fail), !.
 motion_actuate(From, To, Speed, Outcome) :-
+    motion_notify(motion_started(From, To, Speed)),
     (   actuator(G)
     ->  catch(call(G, From, To, Speed, Outcome0), E,
               ( exception_text(E, Text), Outcome0 = lost(Text) )),

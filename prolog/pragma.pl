@@ -49,6 +49,7 @@
           [ pragma_line/2,                % +Input, -Status
             pragma_options/1,             % +Options
             pragma_set_line_reader/1,     % :Reader
+            pragma_line_reader/1,         % -Reader
             pragma_reset_discourse/0,
             pragma_reset/0,
             pragma_set_start_world/1,     % +World
@@ -118,6 +119,13 @@ default_option(trace, false).
 %   string, or unifies Line with end_of_file.
 pragma_set_line_reader(R) :-
     retractall(reader_(_)), assertz(reader_(R)).
+
+%!  pragma_line_reader(-Reader) is det.
+%
+%   The reader set by pragma_set_line_reader/1, or `none` (user_input is
+%   read); the web view (web.pl) puts its own in front of it.
+pragma_line_reader(R) :-
+    (   reader_(R0) -> R = R0 ; R = none ).
 
 read_answer_line(Prompt, Line) :-
     (   reader_(R) -> call(R, Prompt, Line)
