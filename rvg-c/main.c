@@ -31,7 +31,7 @@ static const char *const progname = "rvg";   /* in every message */
 enum {
   OPT_SYNTAX = 256, OPT_GRAMMAR, OPT_LEXICON, OPT_STRATEGY, OPT_TRACE,
   OPT_PORT, OPT_PLANNER, OPT_GOALS, OPT_QUIET, OPT_RESET, OPT_WORLD,
-  OPT_ECHO, OPT_PROLOG, OPT_YES, OPT_NO
+  OPT_ECHO, OPT_PROLOG, OPT_YES, OPT_NO, OPT_WEB, OPT_WEB_ADDRESS
 };
 
 static const struct option longopts[] = {
@@ -50,6 +50,8 @@ static const struct option longopts[] = {
   { "prolog",      no_argument,       NULL, OPT_PROLOG },
   { "yes",         no_argument,       NULL, OPT_YES },
   { "no",          no_argument,       NULL, OPT_NO },
+  { "web",         required_argument, NULL, OPT_WEB },
+  { "web-address", required_argument, NULL, OPT_WEB_ADDRESS },
   { "help",        no_argument,       NULL, 'h' },
   { "version",     no_argument,       NULL, 'V' },
   { NULL, 0, NULL, 0 }
@@ -79,6 +81,9 @@ static void usage(FILE *f)
     "  --echo             print each sentence (\"> ...\") before its output\n"
     "  --prolog           let lines starting \"?-\" run as planner goals (any Prolog)\n"
     "  --yes / --no       answer the system's own questions yes / no\n"
+    "  --web PORT         serve the live web view on PORT (0: a free one; a port\n"
+    "                     in use falls back to a free one); prints its URL\n"
+    "  --web-address ADDR the address the web view listens on (default 127.0.0.1)\n"
     "  -h, --help         show this help\n"
     "  -V, --version      show the version\n"
     "Exit status: 0 done, 1 a sentence failed, 2 bad usage or the shell could\n"
@@ -123,6 +128,15 @@ static int parse_options(int argc, char **argv, rvg_options *o)
     case OPT_WORLD: o->world = optarg; break;
     case OPT_YES: o->answer = 'y'; break;
     case OPT_NO: o->answer = 'n'; break;
+    case OPT_WEB: {
+      char *end;
+      long port = strtol(optarg, &end, 10);
+      if (!*optarg || *end || port < 0 || port > 65535)
+        return rvg_cli_usage_error(progname, "--web wants a port number 0..65535, not '%s'", optarg);
+      o->web_port = (int)port;
+      break;
+    }
+    case OPT_WEB_ADDRESS: o->web_address = optarg; break;
     case 'h': usage(stdout); return 0;
     case 'V': printf("%s (RVG System) %s\n", progname, RVG_VERSION); return 0;
     default: return rvg_cli_bad_option(progname, c, argv, longopts);
@@ -130,6 +144,11 @@ static int parse_options(int argc, char **argv, rvg_options *o)
   }
   if (optind < argc)
     return rvg_cli_usage_error(progname, "unexpected argument '%s' (a sentence goes after -c)", argv[optind]);
+  if (o->web_port >= 0 && (o->syntax_only || o->edit))
+    return rvg_cli_usage_error(progname, "--web goes with the English shell, not with %s",
+                               o->edit ? "edit" : "--syntax-only");
+  if (o->web_address && o->web_port < 0)
+    return rvg_cli_usage_error(progname, "--web-address goes with --web PORT");
   return -1;
 }
 
@@ -139,6 +158,7 @@ int main(int argc, char **argv)
   int rc, skip = 0;
   memset(&o, 0, sizeof o);
   o.strategy = RVG_QUEUE;
+  o.web_port = -1;
   o.argv0 = argv[0];
   /* `rvg edit`: the options after it, parsed as if it were argv[0] */
   if (argc > 1 && strcmp(argv[1], "edit") == 0) { o.edit = 1; skip = 1; }

@@ -15,11 +15,20 @@
 ** (rvg_c:read_line/2, a foreign predicate), so they read the same input
 ** the sentences come from.  Queries run with PL_Q_NODEBUG |
 ** PL_Q_CATCH_EXCEPTION: an error is a message, never a debugger prompt.
+**
+** The web view (prolog/web.pl, rvg --web) runs sentences from a browser
+** in Prolog threads of its own.  They reach the same parser through
+** rvg_c:parse_line/2, which builds the same input/3 term for the same
+** pragma_line/2, and every request, the shell's and the web's, holds the
+** one Prolog mutex `rvg_request` while it parses and runs
+** (rvg_plan_lock), so the parser and the world are never shared by two;
+** the shell takes it after readline returns, never while it waits.
 */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <dirent.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <SWI-Stream.h>
 #include <SWI-Prolog.h>
@@ -29,6 +38,11 @@
 static int started;                  /* PL_initialise succeeded */
 static rvg_plan_reader reader;       /* the shell's line reader */
 static void *reader_ctx;             /* its context */
+static rvg_parser *shared;           /* the shell's parser, for parse_line/2 */
+static char *plan_dir;               /* the directory planner.pl came from */
+static int web_on;                   /* web:web_start/1 succeeded */
+
+static foreign_t pl_parse_line(term_t text, term_t input);
 
 /* ------------------------------------------------------------- helpers */
 
@@ -165,6 +179,10 @@ int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
   av[n] = NULL;
   PL_register_foreign_in_module("rvg_c", "read_line", 2, (pl_function_t)pl_read_line, 0);
   PL_register_foreign_in_module("rvg_c", "interrupted", 0, (pl_function_t)pl_interrupted, 0);
+  PL_register_foreign_in_module("rvg_c", "parse_line", 2, (pl_function_t)pl_parse_line, 0);
+  free(plan_dir);
+  plan_dir = strdup(prolog_dir);
+  if (!plan_dir) { snprintf(err, (size_t)errsize, "out of memory"); return -1; }
   if (!PL_initialise(n, av)) { snprintf(err, (size_t)errsize, "cannot start SWI-Prolog"); return -1; }
   started = 1;
   fid_t fid = PL_open_foreign_frame();
@@ -191,8 +209,12 @@ int rvg_plan_open(const char *argv0, const char *prolog_dir, rvg_plan_reader rd,
 
 void rvg_plan_close(void)
 {
+  if (started && web_on) call_pred("web", "web_stop", 0, 0, NULL, 0);
+  web_on = 0;
   if (started) { Sflush(Suser_output); PL_cleanup(0); }
   started = 0;
+  free(plan_dir);
+  plan_dir = NULL;
 }
 
 int rvg_plan_options(const rvg_plan_opts *o)
@@ -377,11 +399,10 @@ static int put_unknown(term_t t, const rvg_parser *p, const rvg_sentence *s)
          PL_cons_functor(t, PL_new_functor(PL_new_atom("unknown"), 2), i, l);
 }
 
-int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s)
+/* input(Text, Tokens, Result) for s, the sentence p last parsed. */
+static int put_input(term_t in, const char *text, const rvg_parser *p, const rvg_sentence *s)
 {
-  if (!started) return RVG_PLAN_ERROR;
-  fid_t fid = PL_open_foreign_frame();
-  term_t a = PL_new_term_refs(3), in = PL_new_term_refs(2), r = PL_new_term_ref();
+  term_t a = PL_new_term_refs(3), r = PL_new_term_ref();
   int ok = PL_put_chars(a, PL_STRING | REP_UTF8, (size_t)-1, text) && put_tokens(a + 1, p->x, s);
   if (ok && p->status == RVG_OK) {
     term_t fl = PL_new_term_ref();
@@ -396,8 +417,16 @@ int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s)
                        : PL_put_nil(tr)) &&
          PL_cons_functor(r, PL_new_functor(PL_new_atom("fail"), 2), i, tr);
   }
-  ok = ok && PL_put_term(a + 2, r) &&
-       PL_cons_functor_v(in, PL_new_functor(PL_new_atom("input"), 3), a);
+  return ok && PL_put_term(a + 2, r) &&
+         PL_cons_functor_v(in, PL_new_functor(PL_new_atom("input"), 3), a);
+}
+
+int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s)
+{
+  if (!started) return RVG_PLAN_ERROR;
+  fid_t fid = PL_open_foreign_frame();
+  term_t in = PL_new_term_refs(2);
+  int ok = put_input(in, text, p, s);
   int st = RVG_PLAN_ERROR;
   if (ok && call_pred("pragma", "pragma_line", 2, in, NULL, 0) == 1) {
     char *s1 = NULL;
@@ -407,6 +436,79 @@ int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s)
   if (st == RVG_PLAN_ERROR) printf("Internal error: the sentence could not reach Pragma.\n");
   PL_discard_foreign_frame(fid);
   return st;
+}
+
+void rvg_plan_set_parser(rvg_parser *p)
+{
+  shared = p;
+}
+
+/* rvg_c:parse_line(+Text, -Input): the shell's parser on Text, as the
+** input/3 term the shell hands pragma_line/2 (a web request's line).
+** The caller holds the request mutex. */
+static foreign_t pl_parse_line(term_t text, term_t input)
+{
+  char *t = NULL;
+  if (!shared) return PL_existence_error("rvg_parser", text);
+  if (!PL_get_chars(text, &t, CVT_ATOM | CVT_STRING | REP_UTF8 | CVT_EXCEPTION | BUF_MALLOC))
+    return FALSE;
+  rvg_sentence s;
+  if (rvg_sentence_split(&s, shared->x, t) < 0) { PL_free(t); return PL_resource_error("memory"); }
+  rvg_parse_run(shared, &s);
+  term_t in = PL_new_term_ref();
+  int ok = put_input(in, t, shared, &s) && PL_unify(input, in);
+  rvg_sentence_free(&s);
+  PL_free(t);
+  return ok;
+}
+
+/* ------------------------------------------------ the request mutex */
+
+static int mutex_call(const char *pred)
+{
+  fid_t fid = PL_open_foreign_frame();
+  term_t a = PL_new_term_ref();
+  int rc = put_atom(a, "rvg_request") ? call_pred("user", pred, 1, a, NULL, 0) : -1;
+  PL_discard_foreign_frame(fid);
+  return rc;
+}
+
+int rvg_plan_lock(void)
+{
+  if (!started) return -1;
+  if (mutex_call("mutex_trylock") == 1) return 0;
+  printf("(waiting for the request from the web view to finish)\n");
+  fflush(stdout);
+  return mutex_call("mutex_lock") == 1 ? 0 : -1;
+}
+
+void rvg_plan_unlock(void)
+{
+  if (started) mutex_call("mutex_unlock");
+}
+
+int rvg_plan_web(int port, const char *address, int goals, char *err, int errsize)
+{
+  err[0] = '\0';
+  if (!started) { snprintf(err, (size_t)errsize, "the planner is not running"); return -1; }
+  if (load(plan_dir, "web.pl", err, errsize) < 0) return -1;
+  /* a browser that goes away mid-write is a write error for the thread
+  ** that wrote, not the end of rvg */
+  signal(SIGPIPE, SIG_IGN);
+  fid_t fid = PL_open_foreign_frame();
+  term_t l = PL_new_term_ref(), o = PL_new_term_refs(4), h = PL_new_term_ref();
+  int ok = PL_unify_term(o, PL_FUNCTOR_CHARS, "port", 1, PL_INT, port) &&
+           PL_unify_term(o + 1, PL_FUNCTOR_CHARS, "address", 1,
+                         PL_UTF8_CHARS, address ? address : "127.0.0.1") &&
+           PL_unify_term(o + 2, PL_FUNCTOR_CHARS, "goal_lines", 1, PL_CHARS, goals ? "true" : "false") &&
+           PL_unify_term(o + 3, PL_FUNCTOR_CHARS, "fallback", 1, PL_CHARS, "true") &&
+           PL_put_nil(l);
+  for (int i = 3; i >= 0 && ok; i--) ok = PL_put_term(h, o + i) && PL_cons_list(l, h, l);
+  int rc = ok ? call_pred("web", "web_start", 1, l, err, errsize) : -1;
+  PL_discard_foreign_frame(fid);
+  if (rc == 1) web_on = 1;
+  else if (!err[0]) snprintf(err, (size_t)errsize, "web_start/1 failed");
+  return rc == 1 ? 0 : -1;
 }
 
 int rvg_plan_goal_text(const char *text)

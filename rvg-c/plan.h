@@ -36,6 +36,16 @@ int rvg_plan_options(const rvg_plan_opts *o);
 /* One input line: the parse result of s (p's last run) as a term, to
 ** pragma:pragma_line/2.  Returns enum rvg_plan_status. */
 int rvg_plan_line(const char *text, const rvg_parser *p, const rvg_sentence *s);
+/* The parser rvg_c:parse_line/2 uses for web requests (the shell's). */
+void rvg_plan_set_parser(rvg_parser *p);
+/* Take the request mutex every request holds while it parses and runs
+** (a web request may hold it: then say so and wait); 0 or -1. */
+int rvg_plan_lock(void);
+void rvg_plan_unlock(void);
+/* Start the web view (prolog/web.pl's web_start/1) on port (0: a free one;
+** a port in use falls back to a free one) and address (NULL: 127.0.0.1);
+** goals: "?- Goal" lines are accepted.  0, or -1 with a message in err. */
+int rvg_plan_web(int port, const char *address, int goals, char *err, int errsize);
 /* A "?- Goal" line: Goal's text to pragma:pragma_goal_text/2. */
 int rvg_plan_goal_text(const char *text);
 /* planner:Name(Value) with Value an atom (autoAnswer(yes) ...); 1 if it

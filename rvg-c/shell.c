@@ -8,6 +8,9 @@
 ** checks and carries it out.  The interactive shell uses libedit for line
 ** editing and history; Prolog's questions back read through the same
 ** reader (read_answer), so a pipe answers them with its next line.
+** With --web the web view (prolog/web.pl) serves the cell beside the
+** shell; each line holds the request mutex (rvg_plan_lock) from its parse
+** to its last answer, and never while readline waits for the next one.
 */
 #include <stdio.h>
 #include <stdlib.h>
@@ -201,10 +204,21 @@ static void print_trace(session *S, const rvg_sentence *s)
   putchar('\n');
 }
 
-/* Parse one line and hand it to Pragma; 0 on success, -1 on failure. */
+static int run_line(session *S, const char *line);
+
+/* Parse one line and hand it to Pragma, holding the request mutex; 0 on
+** success, -1 on failure. */
 static int run_sentence(session *S, const char *line)
 {
   if (strspn(line, " \t\r\n") == strlen(line)) return 0;
+  if (rvg_plan_lock() < 0) { printf("Internal error: cannot take the request lock.\n"); return -1; }
+  int rc = run_line(S, line);
+  rvg_plan_unlock();
+  return rc;
+}
+
+static int run_line(session *S, const char *line)
+{
   const char *t = line + strspn(line, " \t");
   if (!strncmp(t, "?-", 2)) {          /* a Prolog goal for the planner */
     if (!S->o->prolog) {
@@ -249,6 +263,7 @@ static int open_session(session *S, const rvg_options *o)
     fprintf(stderr, "rvg: cannot start the planner (%s): %s\n", buf, err);
     return -1;
   }
+  rvg_plan_set_parser(&S->p);
   rvg_plan_opts po = { o->goals, o->quiet, S->mode != IN_ARGS, o->trace, o->port };
   if (rvg_plan_options(&po) < 0) { fprintf(stderr, "rvg: cannot set Pragma's options\n"); return -1; }
   return 0;
@@ -288,10 +303,19 @@ int rvg_shell_run(const rvg_options *o)
       return 1;
     }
   }
+  if (o->web_port >= 0 && rvg_plan_web(o->web_port, o->web_address, o->prolog, why, sizeof why) < 0) {
+    fprintf(stderr, "rvg: cannot start the web view: %s\n", why);
+    close_session(&S);
+    return 2;
+  }
   if (S.mode == IN_ARGS) {
     for (int i = 0; i < o->ncmds && !S.quit; i++) {
       if (o->echo) printf("> %s\n", o->cmds[i]);
-      if (o->reset && rvg_plan_reset() < 0) printf("cannot re-initialize the world\n");
+      if (o->reset) {
+        int bad = rvg_plan_lock() < 0 || rvg_plan_reset() < 0;
+        rvg_plan_unlock();
+        if (bad) printf("cannot re-initialize the world\n");
+      }
       if (run_sentence(&S, o->cmds[i]) < 0) failed = 1;
     }
   } else if (S.mode == IN_TTY) {

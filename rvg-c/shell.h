@@ -21,6 +21,8 @@ typedef struct rvg_options {
   int echo;                          /* --echo: print "> SENTENCE" first */
   int prolog;                        /* --prolog: "?- Goal" lines run */
   const char *world;                 /* --world: initialize(File) first */
+  int web_port;                      /* --web PORT (0: a free one), or -1 */
+  const char *web_address;           /* --web-address, or NULL (127.0.0.1) */
   char **cmds;                       /* -c sentences */
   int ncmds;                         /* how many */
 } rvg_options;
