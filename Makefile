@@ -18,9 +18,9 @@ DEB_PKG_TOOLS := dpkg-dev debhelper fakeroot lintian
 
 PARTS := calc micc rvg-c
 
-.PHONY: all deps deps-fuzz deps-deb test suites run bench install install-dev \
+.PHONY: all deps deps-fuzz deps-deb test suites run bench web-shots install install-dev \
         uninstall clean fuzz fuzz-long deb deb-test $(PARTS) \
-        $(addprefix suite-,static hygiene prolog $(PARTS) web man install dialogue)
+        $(addprefix suite-,static hygiene prolog $(PARTS) web live man install dialogue)
 
 all: $(PARTS)
 
@@ -66,7 +66,7 @@ test:
 	else echo "make test: FAILED (see the suites marked FAILED above)"; exit 1; fi
 
 # Longest first, so that two at a time finish together.
-suites: $(addprefix suite-,rvg-c prolog micc calc web man install dialogue hygiene static)
+suites: $(addprefix suite-,rvg-c prolog live web micc calc man install dialogue hygiene static)
 
 # One suite: run it, then check /dev/null, naming the suite.
 define suite
@@ -84,8 +84,10 @@ suite-prolog:
 	$(call suite,planner (tests/prolog),$(SWIPL) --on-error=status -q -g main -t halt tests/prolog/run.pl)
 $(addprefix suite-,$(PARTS)):
 	$(call suite,$(@:suite-%=%),$(MAKE) --no-print-directory -C $(@:suite-%=%) test)
+# tests/web/run.sh: micc --html's replay page and the renderer alone;
+# tests/web/live.sh: rvg --web, the live view, its API and its page
 suite-web:
-	$(call suite,web (tests/web),sh tests/web/run.sh)
+	$(call suite,web replay (tests/web/run.sh),sh tests/web/run.sh)
 suite-man:
 	$(call suite,man pages,sh tests/man.sh)
 # The dialogues (tests/dialogue/): SHRDLU's 44 turns on tests/worlds/shrdlu.pl
@@ -94,17 +96,26 @@ suite-dialogue:
 	$(call suite,dialogues (tests/dialogue),sh tests/dialogue/run.sh tests/dialogue/shrdlu.txt && sh tests/dialogue/run.sh tests/dialogue/memory.txt)
 suite-install:
 	$(call suite,staged install,sh tests/install.sh)
+suite-live:
+	$(call suite,web view (tests/web/live.sh),sh tests/web/live.sh rvg-c/rvg-asan)
 
 test-prolog:
 	$(SWIPL) --on-error=status -q -g main -t halt tests/prolog/run.pl
 
 # `make run`: tmsim on a pseudo-terminal, and the English shell on it
-# (tests/rvg/run-shell.sh).
+# (tests/rvg/run-shell.sh), with the web view on WEB_PORT (a free port
+# when that one is taken); rvg prints its address.
 TMSIM_SPEED ?= 0.1
+WEB_PORT ?= 8086
 run:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory all
-	@TMSIM_SPEED=$(TMSIM_SPEED) sh tests/rvg/run-shell.sh
+	@TMSIM_SPEED=$(TMSIM_SPEED) sh tests/rvg/run-shell.sh --web $(WEB_PORT)
+
+# The README's pictures of the web view (docs/img/web-*.png): the web
+# suite's screenshots of its dialogue, kept.
+web-shots: all
+	RVG_WEB_SHOTS=$(CURDIR)/docs/img sh tests/web/live.sh
 
 bench: all
 	$(SWIPL) -q -g main -t halt tests/prolog/bench.pl
@@ -125,6 +136,7 @@ fuzz-long: deps-fuzz all
 # `make install-dev` adds them.  `make uninstall` removes exactly these.
 BIN_FILES  := rvg micc tmsim rvg-calc rvg-planner
 PL_FILES   := $(notdir $(wildcard prolog/*.pl)) rvg.qlf
+WEB_FILES  := $(notdir $(wildcard prolog/web/*.html prolog/web/*.js prolog/web/*.css))
 LEX_FILES  := robot.syn robot.lex
 MAN1_FILES := $(notdir $(wildcard docs/man/*.1))
 MAN5_FILES := $(notdir $(wildcard docs/man/*.5))
@@ -140,6 +152,8 @@ install: all
 	@# -p keeps the times: rvg starts from rvg.qlf only while it is newer
 	@# than every source beside it.
 	install -p -m 644 prolog/*.pl prolog/rvg.qlf $(DESTDIR)$(DATADIR)/prolog/
+	install -d $(DESTDIR)$(DATADIR)/prolog/web
+	install -m 644 $(addprefix prolog/web/,$(WEB_FILES)) $(DESTDIR)$(DATADIR)/prolog/web/
 	echo "$(VERSION)" > $(DESTDIR)$(DATADIR)/VERSION
 	install -m 644 $(addprefix lexicon/,$(LEX_FILES)) $(DESTDIR)$(DATADIR)/lexicon/
 	install -m 644 calc/calc.so $(DESTDIR)$(LIBDIR)/
@@ -154,10 +168,11 @@ install-dev: all
 uninstall:
 	rm -f $(addprefix $(DESTDIR)$(BINDIR)/,$(BIN_FILES))
 	rm -f $(addprefix $(DESTDIR)$(DATADIR)/prolog/,$(PL_FILES))
+	rm -f $(addprefix $(DESTDIR)$(DATADIR)/prolog/web/,$(WEB_FILES))
 	rm -f $(addprefix $(DESTDIR)$(DATADIR)/lexicon/,$(LEX_FILES)) $(DESTDIR)$(DATADIR)/VERSION
 	rm -f $(DESTDIR)$(LIBDIR)/calc.so $(DESTDIR)$(LIBDIR)/libtmkin.a $(DESTDIR)$(INCDIR)/tm_kin.h
 	rm -f $(addprefix $(DESTDIR)$(MANDIR)/man1/,$(MAN1_FILES)) $(addprefix $(DESTDIR)$(MANDIR)/man5/,$(MAN5_FILES))
-	-rmdir $(DESTDIR)$(DATADIR)/prolog $(DESTDIR)$(DATADIR)/lexicon $(DESTDIR)$(DATADIR) \
+	-rmdir $(DESTDIR)$(DATADIR)/prolog/web $(DESTDIR)$(DATADIR)/prolog $(DESTDIR)$(DATADIR)/lexicon $(DESTDIR)$(DATADIR) \
 	  $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR) 2>/dev/null
 
 # The Debian package, built from a copy of the tracked files in a scratch

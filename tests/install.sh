@@ -34,6 +34,9 @@ usr/share/rvg/prolog/rvg.qlf
 usr/share/rvg/VERSION
 EOF
 for f in "$ROOT"/prolog/*.pl; do echo "usr/share/rvg/prolog/${f##*/}"; done >> "$TMP/want"
+for f in "$ROOT"/prolog/web/*.html "$ROOT"/prolog/web/*.js "$ROOT"/prolog/web/*.css; do
+    [ -f "$f" ] && echo "usr/share/rvg/prolog/web/${f##*/}"
+done >> "$TMP/want"
 for f in "$ROOT"/docs/man/*.[15]; do
     [ -f "$f" ] && echo "usr/share/man/man${f##*.}/${f##*/}"
 done >> "$TMP/want"
