@@ -121,6 +121,11 @@ web_start(Options) :-
     ;   format(user_output, "Web view: ~w~n", [URL]), flush_output(user_output)
     ).
 
+%   For rvg (plan.c): web_start/1 with its error as one line of text
+%   ('' when it started).
+web_start_text(Options, Why) :-
+    catch(( web_start(Options), Why = '' ), E, message_to_text(E, Why)).
+
 bind(Addr, Port0, Options, Port) :-
     catch(serve(Addr, Port0, Port), E, true),
     (   var(E)

@@ -504,7 +504,13 @@ int rvg_plan_web(int port, const char *address, int goals, char *err, int errsiz
            PL_unify_term(o + 3, PL_FUNCTOR_CHARS, "fallback", 1, PL_CHARS, "true") &&
            PL_put_nil(l);
   for (int i = 3; i >= 0 && ok; i--) ok = PL_put_term(h, o + i) && PL_cons_list(l, h, l);
-  int rc = ok ? call_pred("web", "web_start", 1, l, err, errsize) : -1;
+  term_t a = PL_new_term_refs(2);
+  char *why = NULL;
+  int rc = ok && PL_put_term(a, l) ? call_pred("web", "web_start_text", 2, a, err, errsize) : -1;
+  if (rc == 1 && PL_get_chars(a + 1, &why, CVT_ATOM | CVT_STRING | REP_UTF8 | BUF_DISCARDABLE) && why[0]) {
+    snprintf(err, (size_t)errsize, "%s", why);
+    rc = 0;
+  }
   PL_discard_foreign_frame(fid);
   if (rc == 1) web_on = 1;
   else if (!err[0]) snprintf(err, (size_t)errsize, "web_start/1 failed");

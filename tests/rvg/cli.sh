@@ -30,7 +30,7 @@ for h in --help -h --he; do
 done
 # every option the parser takes is in the help, and nothing else
 same "--help names every long option" \
-  "--echo --goals --grammar --help --lexicon --no --planner --port --prolog --quiet --reset --strategy --syntax-only --trace --version --world --yes" \
+  "--echo --goals --grammar --help --lexicon --no --planner --port --prolog --quiet --reset --strategy --syntax-only --trace --version --web --web-address --world --yes" \
   "$(grep -o -- '--[a-z][a-z-]*' "$T/out" | sort -u | tr '\n' ' ' | sed 's/ $//')"
 check "--help names -c" grep -q '^  -c SENTENCE ' "$T/out"
 "$RVG" edit --help >"$T/out" 2>&1
@@ -70,6 +70,12 @@ usage_err "rvg: unknown option '--bogus'" edit --bogus
 usage_err "rvg: unexpected argument 'where is part1?' (a sentence goes after -c)" --quiet "where is part1?"
 usage_err "rvg: unexpected argument 'edit' (a sentence goes after -c)" --quiet edit
 usage_err "rvg: unexpected argument '-c' (a sentence goes after -c)" -- -c "where is part1?"
+usage_err "rvg: --web wants a port number 0..65535, not '99999'" --web 99999 -c "where is part1?"
+usage_err "rvg: --web wants a port number 0..65535, not '80x'" --web 80x
+usage_err "rvg: --web wants a port number 0..65535, not ''" --web ""
+usage_err "rvg: --web-address goes with --web PORT" --web-address 0.0.0.0 -c "where is part1?"
+usage_err "rvg: --web goes with the English shell, not with --syntax-only" --web 0 --syntax-only
+usage_err "rvg: --web goes with the English shell, not with edit" edit --web 0
 "$RVG" --strategy depth-first --syntax-only >"$T/out" 2>"$T/err" </dev/null
 same "--strategy depth-first: exit status" 2 $?
 same "--strategy depth-first: message" "rvg: unknown strategy 'depth-first' (backtrack or queue)" "$(cat "$T/err")"
@@ -106,6 +112,18 @@ same "one sentence of three not understood: exit status" 1 $?
 check "... the sentence after it still ran" grep -q '^part2 is at' "$T/out"
 "$RVG" --quiet -c "put part1 on part9" >"$T/out" 2>&1
 same "a task that cannot be done: exit status" 1 $?
+# --web: the server starts beside -c sentences and stops with them; an
+# address it cannot listen on is said on stderr, status 2, nothing run.
+# (SWI-Prolog's threads under ASan: use_sigaltstack=0, tests/web/run.sh)
+ASAN_OPTIONS=detect_leaks=0:use_sigaltstack=0 "$RVG" --web 0 -c "where is part1?" >"$T/out" 2>"$T/err"
+same "--web 0 -c: exit status" 0 $?
+check "--web 0 -c: prints the URL with a token" grep -q '^Web view: http://127\.0\.0\.1:[0-9]*/?token=[0-9a-f]\{32\}$' "$T/out"
+check "--web 0 -c: answers the sentence" grep -qx 'part1 is at \[5,5,0\], on the table.' "$T/out"
+check "--web 0 -c: nothing on stderr" [ ! -s "$T/err" ]
+ASAN_OPTIONS=detect_leaks=0:use_sigaltstack=0 "$RVG" --web 0 --web-address 203.0.113.1 -c "where is part1?" >"$T/out" 2>"$T/err"
+same "--web on an address not ours: exit status" 2 $?
+same "--web on an address not ours: message" "rvg: cannot start the web view: Socket error: Cannot assign requested address" "$(cat "$T/err")"
+check "--web on an address not ours: nothing run" [ ! -s "$T/out" ]
 "$RVG" --quiet --world "$T/none.pl" -c "where is part1?" >"$T/out" 2>"$T/err"
 same "--world with no such file: exit status" 2 $?
 check "--world with no such file: said on stderr" grep -q "^rvg: cannot load world $T/none.pl" "$T/err"
