@@ -7,7 +7,8 @@
     The options do what a user would otherwise type first at the
     planner's toplevel: initialize(File), speed(N), autoAnswer(M),
     safePlacement(yes), traceMoves(yes), robotPort(P), connected(yes),
-    saveMoves(File).  Then the interactive Prolog toplevel starts, with
+    saveMoves(File); --web PORT starts the web view (web.pl's
+    web_start/1).  Then the interactive Prolog toplevel starts, with
     the planner's banner and world first, as `swipl prolog/planner.pl`
     gives them.  Standard input that is not a terminal is read as goals.
 
@@ -63,6 +64,7 @@ opt_type(trace_moves,    trace_moves,    boolean).
 opt_type(port,           port,           atom).
 opt_type(connect,        connect,        boolean).
 opt_type(save_moves,     save_moves,     file).
+opt_type(web,            web,            between(0, 65535)).
 opt_type(h,              help,           boolean).
 opt_type(help,           help,           boolean).
 opt_type('V',            version,        boolean).
@@ -73,6 +75,7 @@ opt_meta(speed,       'N').
 opt_meta(auto_answer, 'MODE').
 opt_meta(port,        'PORT').
 opt_meta(save_moves,  'FILE').
+opt_meta(web,         'PORT').
 
 opt_help(world,          "start from the world file FILE (initialize(FILE))").
 opt_help(speed,          "arm speed 0..15 (speed(N)); default 10").
@@ -84,6 +87,8 @@ opt_help(connect,        [ "drive the arm (connected(yes)) on the port of",
                            "--port, else $TEACHMOVER_PORT" ]).
 opt_help(save_moves,     [ "log the moves to FILE as MIC (saveMoves(FILE));",
                            "MOVES.MIC is saveMoves(yes)" ]).
+opt_help(web,            [ "serve the live web view on PORT (0: a free one);",
+                           "prints its URL (docs/web.md)" ]).
 opt_help(help,           "show this help").
 opt_help(version,        "show the version").
 
@@ -190,8 +195,26 @@ start(Opts) :-
     ->  startup_task(saveMoves(Log), "--save-moves: the moves are not logged")
     ;   true
     ),
+    (   memberchk(web(Port), Opts)
+    ->  start_web(Port)
+    ;   true
+    ),
     format("Type help. for help.~n"),
     set_prolog_flag(toplevel_goal, prolog).
+
+%   The web view (web.pl), its predicates for the toplevel too; a port
+%   in use falls back to a free one.  It cannot start: exit 2.
+start_web(Port) :-
+    launcher_dir(D),
+    directory_file_path(D, 'web.pl', F),
+    user:use_module(F),
+    web:web_start_text([port(Port), fallback(true)], Why),
+    (   Why == ''
+    ->  true
+    ;   program(P),
+        format(user_error, "~w: cannot start the web view: ~w~n", [P, Why]),
+        halt(2)
+    ).
 
 apply_setting(speed(N))                :- !, speed(N).
 apply_setting(auto_answer(M))          :- !, autoAnswer(M).

@@ -746,4 +746,6 @@ web_serialised(G) :-
 :- multifile user:expand_query/4.
 user:expand_query(G, web:web_serialised(G), B, B) :-
     server_(_, _, _, _, _),
+    callable(G),
+    G \== end_of_file,                  % the toplevel's end of input
     G \= web:web_serialised(_).

@@ -84,7 +84,7 @@ test(help_lists_every_option) :-
     launch(['--help'], "", _, Out, _),
     long_options(Out, Os),
     assertion(Os == ["--auto-answer", "--connect", "--help", "--port", "--safe-placement",
-                     "--save-moves", "--speed", "--trace-moves", "--version", "--world"]),
+                     "--save-moves", "--speed", "--trace-moves", "--version", "--web", "--world"]),
     assertion(sub_string(Out, _, _, _, "  -V, --version ")),
     assertion(sub_string(Out, _, _, _, "  --world=FILE ")).
 
@@ -199,6 +199,15 @@ test(connect_without_a_port_exit_1) :-
 
 %   Values cross as atoms: a port or a world file name that looks like
 %   Prolog is only a name.
+%   --web: the server starts before the toplevel, its URL printed; the
+%   toplevel's queries run (with the request lock) and end of input ends
+%   it all with status 0.
+test(web) :-
+    launch(['--web', '0'], "web_url(U), atom(U), write(url_ok), nl.\n", St, Out, _),
+    assertion(St == exit(0)),
+    assertion(sub_string(Out, _, _, _, "Web view: http://127.0.0.1:")),
+    assertion(sub_string(Out, _, _, _, "url_ok")).
+
 test(values_are_not_code) :-
     temp_dir(D),
     launch_in(D, ['--port', 'x\'), open(pwned, write, S), close(S), (\'', '--connect'], "", St, Out, _),

@@ -18,7 +18,7 @@ cleanup() {
   exec 3>&- 2>/dev/null
   for p in $pids; do kill "$p" 2>/dev/null; done
   wait 2>/dev/null
-  if [ "$st" = 0 ]; then rm -rf "$T"; else echo "web: files kept in $T"; fi
+  if [ "$st" = 0 ] && [ -z "$RVG_WEB_KEEP" ]; then rm -rf "$T"; else echo "web: files kept in $T"; fi
 }
 trap cleanup EXIT
 trap 'st=2; exit 2' INT TERM
