@@ -508,7 +508,11 @@ events_handler(Request) :-
     guarded(Request,
             http_upgrade_to_websocket(client_loop, [subprotocols([])], Request)).
 
-%   The client's own thread (the websocket's): hello, then its queue.
+%   A client: the websocket's own thread reads it (a close, or the end
+%   of the connection, ends the client); a writer thread of the client's
+%   own drains its queue onto the socket, so only it waits when the
+%   browser reads slowly.  `stop` (web_stop/0, or the reader at the end)
+%   ends the writer, which says goodbye with a close frame.
 client_loop(WS) :-
     (   setting(queue_size, QS) -> true ; QS = 256 ),
     message_queue_create(Q, [max_size(QS)]),
@@ -516,15 +520,34 @@ client_loop(WS) :-
     assertz(client_(Id, Q)),
     call_cleanup(( web_world_json(W),
                    send_json(WS, _{type: "hello", world: W}),
-                   client_send(WS, Q) ),
+                   thread_create(client_writer(WS, Q), Writer, []),
+                   client_read(WS),
+                   stop_writer(Q),
+                   thread_join(Writer, _) ),
                  ( retractall(client_(Id, _)),
                    catch(message_queue_destroy(Q), _, true),
-                   catch(ws_close(WS, 1000, "bye"), _, true) )).
+                   catch(close(WS, [force(true)]), _, true) )).
+
+client_read(WS) :-
+    catch(ws_receive(WS, M), _, M = closed),
+    (   is_dict(M), M.opcode \== close
+    ->  client_read(WS)
+    ;   true
+    ).
+
+stop_writer(Q) :-
+    (   catch(thread_send_message(Q, stop, [timeout(0)]), _, fail)
+    ->  true
+    ;   drain(Q), catch(thread_send_message(Q, stop, [timeout(0)]), _, true)
+    ).
+
+client_writer(WS, Q) :-
+    catch(client_send(WS, Q), _, true).
 
 client_send(WS, Q) :-
     thread_get_message(Q, M),
     (   M == stop
-    ->  true
+    ->  catch(ws_send(WS, close(1000, "")), _, true)
     ;   M == resync
     ->  send_json(WS, _{type: "resync"}), client_send(WS, Q)
     ;   M = text(S)

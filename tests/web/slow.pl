@@ -14,7 +14,8 @@
     the stream afterwards finds the {"type":"resync"} that replaced the
     events dropped.  Then POST /say: "?- moveArm([6,0,3])" runs (yes, the
     arm is there), English is refused with its message, and a request
-    with a bad body is a 400.
+    with a bad body is a 400.  And a client that closes the stream gets
+    the server's close frame and is forgotten.
 */
 
 :- create_prolog_flag(rvg_embedded, true, []).
@@ -28,6 +29,8 @@
 :- use_module(library(http/http_json)).
 :- use_module(library(lists)).
 :- use_module(library(aggregate)).
+:- use_module(library(http/websocket)).
+:- use_module(library(time)).
 
 :- initialization(main, main).
 
@@ -50,6 +53,7 @@ main :-
     format("slow: 200 moves in ~3f s with no client, ~3f s beside one that never reads~n", [T0, T1]),
     check('a client that never reads does not slow the planner', T1 =< 2*T0 + 1.0),
     check('the client that never read is told to resync', got_resync(S)),
+    check('a client that closes is answered and forgotten', closes(Base)),
     say_checks(Base),
     web_stop,
     check('web_stop stops the server', \+ web_url(_)),
@@ -82,6 +86,19 @@ got_resync(client(In, Out, Pid)) :-
     process_wait(Pid, _),
     format("slow: the client that did not read got: ~w~n", [L]),
     sub_string(L, 0, _, _, "resync ").
+
+%   The close handshake: ws_close/3 waits for the server's close frame
+%   (5 s at most here); then the server holds no queue for it
+%   (web:client_/2, the server's table of clients).
+closes(Base) :-
+    atom_concat('http://', HP, Base), atomic_list_concat(['ws://', HP, '/events'], WU),
+    aggregate_all(count, web:client_(_, _), N0),
+    http_open_websocket(WU, WS, [request_header('X-RVG-Token'=slowtest0123456789)]),
+    ws_receive(WS, Hello, [format(json)]), Hello.data.type == "hello",
+    call_with_time_limit(5, ws_close(WS, 1000, "bye")),
+    sleep(0.2),
+    aggregate_all(count, web:client_(_, _), N),
+    N =:= N0.
 
 say_checks(Base) :-
     atom_concat(Base, '/say', Say),
