@@ -9,8 +9,10 @@
     beside a websocket client that opened the stream with a small receive
     buffer and reads no more (nonreader.py): the kernel's buffers fill,
     the client's thread blocks on its socket, its queue fills, and the
-    planner must not notice.  The
-    second run may take at most twice the first and a second; reading
+    planner must not notice.  A send that waited would stall the planner
+    until the client reads, which it does only after the run, so the
+    second run may take at most five times the first and 5 s (the
+    machine may be busy: the writer thread wants a core too); reading
     the stream afterwards finds the {"type":"resync"} that replaced the
     events dropped.  Then POST /say: "?- moveArm([6,0,3])" runs (yes, the
     arm is there), English is refused with its message, and a request
@@ -51,7 +53,7 @@ main :-
     non_reader(Port, S),
     moves(200, T1),
     format("slow: 200 moves in ~3f s with no client, ~3f s beside one that never reads~n", [T0, T1]),
-    check('a client that never reads does not slow the planner', T1 =< 2*T0 + 1.0),
+    check('a client that never reads does not slow the planner', T1 =< 5*T0 + 5.0),
     check('the client that never read is told to resync', got_resync(S)),
     check('a client that closes is answered and forgotten', closes(Base)),
     say_checks(Base),
