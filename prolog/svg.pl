@@ -38,6 +38,7 @@
 :- module(svg,
           [ world_svg/3,                  % +World, +Links, -Text
             cell_svg/1,                   % -Text
+            world_cell_svg/2,             % +World, -Text
             svg_scale/1                   % -PxPerInch
           ]).
 :- use_module(library(apply)).
@@ -85,6 +86,13 @@ world_svg(W, Links, Text) :-
 %   picture says why.
 cell_svg(Text) :-
     planner:current_world(W),
+    world_cell_svg(W, Text).
+
+%!  world_cell_svg(+World, -Text) is det.
+%
+%   The picture of World with its arm drawn as cell_svg/1 draws it (the
+%   web view's GET /cell.svg).
+world_cell_svg(W, Text) :-
     world_links(W, Links),
     world_svg(W, Links, Text).
 

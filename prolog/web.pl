@@ -52,6 +52,7 @@
 :- use_module(ask).
 :- use_module(planner).
 :- use_module(pragma).
+:- use_module(svg, [world_cell_svg/2]).
 
 :- meta_predicate web_serialised(0).
 
@@ -187,6 +188,7 @@ setting(Key, V) :-
 install_handlers :-
     http_handler(root(.), page, [method(get), id(web_page)]),
     http_handler(root('world.json'), world_handler, [method(get)]),
+    http_handler(root('cell.svg'), svg_handler, [method(get)]),
     http_handler(root(say), say_handler, [method(post), spawn([])]),
     http_handler(root(events), events_handler, [method(get), spawn([])]),
     http_handler(root(static), static_handler, [method(get), prefix]).
@@ -273,6 +275,14 @@ static_file(Name, F) :-
 
 world_handler(Request) :-
     guarded(Request, ( web_world_json(D), reply_json_dict(D, [width(0)]) )).
+
+%   GET /cell.svg: the picture svg.pl draws of the same world (the page's
+%   view where the browser has no WebGL).
+svg_handler(Request) :-
+    guarded(Request, ( real_world(W), world_cell_svg(W, T),
+                       format("Content-type: image/svg+xml; charset=UTF-8~n~n"),
+                       set_stream(current_output, encoding(utf8)),
+                       format("~s", [T]) )).
 
 %!  web_world_json(-Dict) is det.
 %

@@ -16,6 +16,8 @@
     putOn(part1, part3) offline.  One line per failed check; exit 1.
 */
 
+:- use_module(library(sgml)).
+:- use_module(library(occurs)).
 :- use_module(library(http/http_open)).
 :- use_module(library(http/http_client)).
 :- use_module(library(http/http_json)).
@@ -93,7 +95,19 @@ refusals(Base, Tok) :-
     check('static OrbitControls.js is served', ( atom_concat(Base, '/static/OrbitControls.js', S2), status_with(S2, [], 200) )),
     check('static ../web.pl is 404', ( atom_concat(Base, '/static/..%2fweb.pl', S3), status_with(S3, [], 404) )),
     check('static web.pl is 404', ( atom_concat(Base, '/static/web.pl', S4), status_with(S4, [], 404) )),
+    check('cell.svg without the token is 403', ( atom_concat(Base, '/cell.svg', SV0), status_with(SV0, [], 403) )),
+    check('cell.svg is an SVG picture of every part', ( atom_concat(Base, '/cell.svg', SV), svg_parts(SV, Tok) )),
     check('nothing moved while refusing', ( world_json(Base, Tok, J), part_on(J, "part2", "table") )).
+
+%   GET /cell.svg parses as XML, its root is svg, and it names each part
+%   of the built-in world (the picture's contents are svg.pl's tests).
+svg_parts(URL, Tok) :-
+    http_open(URL, In, [request_header('X-RVG-Token'=Tok), status_code(200)]),
+    call_cleanup(load_structure(In, Doc, [dialect(xml), space(remove)]), close(In)),
+    memberchk(element(svg, _, Body), Doc),
+    forall(member(P, [part1, part2, part3]),
+           ( sub_term(T, Body), atom(T), sub_atom(T, 0, _, _, P) -> true )).
+
 
 ws_refused(Base, Hs) :-
     ws_url(Base, WU),
