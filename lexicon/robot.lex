@@ -88,6 +88,8 @@ e stop        cat VERB morph verb attr task stop
 % ---- the past (event memory): verbs of questions about what was done,
 % and undo.  VING before VERB: after "did you" the verb is a question's
 % (robot.syn's VING); at the start of a clause it is a command's.
+% "find a block which is ...": choose a part (it is then "it"), no motion
+e find        cat VERB attr task find
 e undo        cat VERB attr task undo
 e touch       cat ATTACH_Q VING morph verb attr task touch
 e clear       cat ATTACH_Q VING VERB morph verb attr task clear
@@ -248,6 +250,12 @@ e at_least_one_of     cat NP DET attr det some
 e at_least_one_of_the cat NP DET attr det some
 e one_of      cat NP DET attr det some
 e one_of_the  cat NP DET attr det some
+% "either a green cube or a pyramid": one part of either phrase's (only
+% in "stack up ..."; Pragma refuses an "or" without "either")
+e either_a    cat NP DET attr det either
+e either_an   cat NP DET attr det either
+e either_the  cat NP DET attr det either
+e or          cat #AND attr conj or
 e none_of     cat NP DET attr det none
 e none_of_the cat NP DET attr det none
 e no          cat NP DET attr det none

@@ -638,11 +638,20 @@ spot_safe(O, L) :-
     world_column_offenders(W, Box, O, []),
     \+ ( reserved_box(R), boxes_overlap(Box, R) ),
     \+ simple_problem_at(L),
+    \+ on_a_point(W, O, Box),
     (   setting_value(safe_placement, yes)
     ->  world_box_free(W, Box, O),
         off_centre_supports(W, O, L, [])
     ;   true
     ).
+
+%   Nothing stays on a pyramid's point (attr shape pyramid): Box would
+%   rest on one (its bottom at a pyramid's top, the footprints overlapping).
+on_a_point(W, O, box(X0,X1,Y0,Y1,Z0,Z1)) :-
+    world_object_attrs(W, P, As), P \== O, memberchk(shape-pyramid, As),
+    world_object_box(W, P, box(A0,A1,B0,B1,_,Top)),
+    abs(Top - Z0) =< 1.0e-6,
+    footprints_overlap(box(X0,X1,Y0,Y1,Z0,Z1), box(A0,A1,B0,B1,Z0,Top)), !.
 
 simple_problem_at([X,Y,Z]) :-
     arm_point(p(_,_,_,P,R,G)),

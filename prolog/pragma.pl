@@ -254,7 +254,7 @@ frame_items_(loc, [w(Tok,_,_,_,_)|_], Q, Q, Is) :- !,
     (   coordinate(Tok, L) -> Is = [loc(L)] ; Is = [] ).
 frame_items_(num, [W|_], Q, Q, Is) :- !,
     (   word_number(W, N) -> Is = [num(N)] ; Is = [] ).
-frame_items_(conj, _, Q, Q, [conj]) :- !.
+frame_items_(conj, [W|_], Q, Q, [C]) :- !, ( word_attr(W, conj, or) -> C = conj_or ; C = conj ).
 frame_items_(rel, _, Q, Q, [rel]) :- !.
 frame_items_(endrel, _, Q, Q, [endrel]) :- !.
 frame_items_(neg, _, Q, Q, [neg]) :- !.
@@ -393,6 +393,9 @@ clause_form(Frames, Forms) :-
     leading_negs(Items0, Items1, Neg),
     (   memberchk(social(K), Items1)
     ->  Forms = [social(K)]
+    ;   memberchk(conj_or, Items1),
+        \+ ( member(np(Ws), Items1), member(w(_, _, _, _, As), Ws), memberchk(det-either, As) )
+    ->  Forms = [refused('I can choose between parts only with "either ... or": "either a green cube or a pyramid".')]
     ;   Items1 = [decl|Rest]
     ->  phrase(nps(Subj), Rest, Rest1), Forms = [statement(Subj, Rest1)]
     ;   Items1 = [claim|Rest]
@@ -441,7 +444,10 @@ pp_object(none) --> [].
 nps([NP|NPs]) -->
     [np(Ws)], { np_words(Ws, NP0) },
     rel_clause(NP0, NP),
-    (   [conj] -> nps(NPs) ; { NPs = [] } ).
+    (   [conj] -> nps(NPs)
+    ;   { np_prop(NP, det(either)) }, [conj_or] -> nps(NPs)   % "either A or B"
+    ;   { NPs = [] }
+    ).
 
 rel_clause(NP0, NP) -->
     [rel], !, rel_body(NP0, NP1), ( [endrel] -> [] ; [] ), { NP = NP1 }.
@@ -518,8 +524,17 @@ np_matches(W, NP, N, Depth) :-
     ),
     forall(( member(K, [colour, size, shape]), P =.. [K, V], np_prop(NP, P) ),
            attr_value(W, N, K, V)),
+    block_shape(W, NP, N),
     NP = np(_, Mods),
     forall(member(M, Mods), mod_holds(W, M, N, Depth)).
+
+%   "block" (as SHRDLU uses it): a part with flat faces, so a cube or a
+%   block, or a part of no shape -- not a pyramid, not the box.
+block_shape(W, NP, N) :-
+    (   np_prop(NP, noun(block)), attr_value(W, N, shape, S), memberchk(S, [pyramid, box])
+    ->  fail
+    ;   true
+    ).
 
 mod_holds(W, not(M), N, Depth) :- !, \+ mod_holds(W, M, N, Depth).
 mod_holds(W, relpred(As), N, _) :-
@@ -532,8 +547,17 @@ mod_holds(W, rel(Prep, nps([T|_])), N, Depth) :-
     (   np_kind(T, table)
     ->  Prep \== under, on_table(W, N)
     ;   D1 is Depth + 1,
-        np_candidates(W, T, D1, Bs),
+        target_candidates(W, T, D1, Bs),
         member(B, Bs), rel_holds(W, Prep, N, B), !
+    ).
+
+%   A relation's target: "the one you are holding" (and the other
+%   pronouns that name parts) as denote/4 reads it, else the phrase's parts.
+target_candidates(W, T, Depth, Bs) :-
+    (   np_prop(T, pron(P)), memberchk(P, [held, any, nothing])
+    ->  denote(W, d(none, []), T, Ref),
+        ( Ref = one(B) -> Bs = [B] ; Ref = set(Bs0) -> Bs = Bs0 ; Bs = [] )
+    ;   np_candidates(W, T, Depth, Bs)
     ).
 
 np_candidates(W, NP, Depth, Ns) :-
@@ -743,6 +767,7 @@ focus_discourse(Out, Focus, d(It0, C), d(It, C)) :-
     ).
 
 form_outcome(social(K), _, _, answer(T), keep) :- !, social_answer(K, T).
+form_outcome(refused(T), _, _, error(T), keep) :- !.
 form_outcome(statement(Subj, Rest), W, D, Out, Focus) :- !,
     catch(statement(Subj, Rest, W, D, Out, Focus), stop(Out0), ( Out = Out0, Focus = keep )).
 form_outcome(claim(NP, Preds), W, D, answer(T), Focus) :- !,
@@ -761,8 +786,9 @@ form_outcome(question(Q, QNP, S, Ps, E), W, D, Out, Focus) :- !,
     catch(answer_question(Q, QNP, S, Ps, E, W, D, Out, Focus), stop(Out0),
           ( Out = Out0, Focus = keep )).
 form_outcome(command(T, V, Prts, Neg, Args), W, D, Out, Focus) :-
-    catch(command(T, V, Prts, Neg, Args, W, D, Out, Focus), stop(Out0),
-          ( Out = Out0, Focus = keep )).
+    catch(command(T, V, Prts, Neg, Args, W, D, Out1, Focus1), stop(Out0),
+          ( Out1 = Out0, Focus1 = keep )),
+    (   pyramid_refusal(W, Out1, E) -> Out = error(E), Focus = keep ; Out = Out1, Focus = Focus1 ).
 
 social_answer(thanks, 'You''re welcome!').
 social_answer(hello, 'Hello. What shall I do?').
@@ -950,6 +976,16 @@ command(insert, _, _, _, Args, W, _, goals(Gs), Name) :- !,
     ;   refuse('Where shall I put ~w? Say, for example, "at 3 3 0".', [Name])
     ),
     insert_goals(NP, Name, L, Gs).
+command(find, _, _, _, Args, W, D, goals([]), Focus) :- !,
+    %   "find a block which is ...": choose the part, move nothing; "it"
+    %   is then the part found, a guess when another is in the gripper
+    (   first_object(Args, NP) -> part(W, D, NP, N) ; refuse('Find what?') ),
+    world_held(W, H),
+    (   H \== nothing, H \== N -> Focus = guess(N, [H]) ; Focus = N ).
+command(stack, _, _, _, Args, W, D, Out, Focus) :-
+    objects(Args, Os), pps(Args, []),
+    stack_up_parts(W, D, Os, Ns), !,
+    stack_up(W, Ns, Out, Focus).
 command(stack, _, _, _, Args, W, D, goals([stack(A,B,C,L)]), A) :- !,
     objects(Args, Os), pps(Args, PPs),
     findall(NP, ( member(pp(on, nps(NPs)), PPs), member(NP, NPs) ), Ons),
@@ -984,6 +1020,94 @@ command(_, V, _, _, _, _, _, _, _) :-
     ( V == '' -> refuse('I don''t know how to do that.') ; refuse('I don''t know how to ~w.', [V]) ).
 
 memberchk_kind(NP, Ks) :- np_kind(NP, K), memberchk(K, Ks).
+
+/*  "stack up two pyramids", "stack up both of the red blocks and either a
+    green cube or a pyramid": groups of parts to choose from, one stack.
+    Each noun phrase is a group: a count ("two pyramids") or "both"
+    takes that many of its parts, "a green cube" one, "either A or B" one
+    of A's and B's parts together.  Pragma chooses parts so that no
+    pyramid is under another part (nothing stays on a point), the biggest
+    at the bottom, and says which it chose; with no such choice the
+    request is refused with the reason.  Only when some phrase counts or
+    chooses (a count, both, plural, either): "stack A on B on C" is the
+    planner's stack/4 as before.  */
+stack_up_parts(W, D, Os, Gs) :-
+    Os = [_|_],
+    once(( member(NP, Os),
+           ( np_prop(NP, count(_)) ; np_prop(NP, det(both)) ; np_prop(NP, det(either)) ; np_prop(NP, plural) ) )),
+    stack_groups(W, D, Os, Gs).
+
+stack_groups(_, _, [], []).
+stack_groups(W, D, [NP1, NP2|NPs], [g(1, Ns, T)|Gs]) :-
+    np_prop(NP1, det(either)), !,
+    np_candidates(W, NP1, 0, Ns1), np_candidates(W, NP2, 0, Ns2),
+    union(Ns1, Ns2, Ns),
+    np_head_text(NP1, T1), np_text(NP2, T2), format(atom(T), "~w or ~w", [T1, T2]),
+    stack_groups(W, D, NPs, Gs).
+stack_groups(W, D, [NP|NPs], [g(K, Ns, T)|Gs]) :-
+    np_candidates(W, NP, 0, Ns0),
+    (   np_prop(NP, count(K0)) -> K = K0
+    ;   np_prop(NP, det(both)) -> K = 2
+    ;   np_prop(NP, plural) -> length(Ns0, K)
+    ;   K = 1
+    ),
+    (   np_prop(NP, pron(them)) -> denote(W, D, NP, R), ( R = set(Ns) -> true ; Ns = [] ) ; Ns = Ns0 ),
+    np_head_text(NP, T),
+    (   np_prop(NP, det(both)), Ns \= [_, _]
+    ->  denote_(W, NP, Ns, [], Ref), ref_one(Ref, _, Problem), stop(Problem)
+    ;   true
+    ),
+    stack_groups(W, D, NPs, Gs).
+
+%   The chosen parts, bottom first: the first choice (in the groups'
+%   order of parts) whose parts are all different and that has at most
+%   one pyramid, which goes on top.
+stack_up(W, Gs, Out, Top) :-
+    forall(member(g(K, Ns, T), Gs),
+           ( length(Ns, L), L >= K -> true
+           ; L =:= 0 -> refuse('I don''t see any ~w.', [T])
+           ; number_text(K, KT), number_text(L, LT), refuse('I see only ~w ~w, not ~w.', [LT, T, KT]) )),
+    aggregate_all(sum(K), member(g(K, _, _), Gs), Total),
+    (   Total < 2 -> refuse('To stack I need at least two parts.') ; true ),
+    (   choose_groups(Gs, [], Ns), exclude([N]>>attr_value(W, N, shape, pyramid), Ns, Flat),
+        length(Ns, NT), length(Flat, NF), NF >= NT - 1
+    ->  true
+    ;   refuse('I can''t: nothing stays on a pyramid, and I would have to put a part on one.')
+    ),
+    subtract(Ns, Flat, Points),
+    map_list_to_pairs([N, V]>>measure(W, size, N, V), Flat, Ps0),
+    keysort(Ps0, Ps1), reverse(Ps1, Ps2), pairs_values(Ps2, Flat1),
+    append(Flat1, Points, Bottom),
+    reverse(Bottom, TopDown), TopDown = [Top|_],
+    atomic_list_concat(TopDown, ' on ', ST),
+    format(atom(Say), "I will stack ~w.", [ST]),
+    stack_up_goals(W, Bottom, Goals),
+    Out = seq([answer(Say), goals(Goals)]).
+
+choose_groups([], Ns, Ns).
+choose_groups([g(K, Cands, _)|Gs], Ns0, Ns) :-
+    length(Pick, K), subseq_of(Cands, Pick), \+ ( member(P, Pick), memberchk(P, Ns0) ),
+    append(Ns0, Pick, Ns1),
+    choose_groups(Gs, Ns1, Ns).
+
+subseq_of(_, []).
+subseq_of([X|Xs], [X|Ys]) :- subseq_of(Xs, Ys).
+subseq_of([_|Xs], Ys) :- Ys = [_|_], subseq_of(Xs, Ys).
+
+%   Three parts: the planner's stack/4 where the bottom one stands (one
+%   user task, so the memory says "stacking A on B on C"); two: putOn;
+%   more: one putOn after another.
+stack_up_goals(W, [C, B, A], [stack(A, B, C, L)]) :- !, world_object(W, C, L, _, _).
+stack_up_goals(_, Bottom, Gs) :-
+    findall(putOn(X, Y), nextto(Y, X, Bottom), Gs).
+
+%   Nothing stays on a pyramid's point: a command that would put a part
+%   on one is refused before anything moves.
+pyramid_refusal(W, Out, T) :-
+    sub_term(goals(Gs), Out), member(G, Gs),
+    (   G = putOn(A, B) ; G = stack(A, B, _, _) ; G = stack(_, A, B, _) ),
+    attr_value(W, B, shape, pyramid), !,
+    format(atom(T), "I can't put ~w on ~w: nothing stays on a pyramid.", [A, B]).
 
 %   "draw the world in cell.svg", "save a picture of the cell in cell.svg",
 %   "show the world as a picture in cell.svg": the file name is an atom in
@@ -2046,10 +2170,15 @@ event_node(E, N) :-
     ).
 
 %   Every outermost matching node, in time order.
+%   A part renamed since ("call part5 superblock") is found in the memory
+%   by any of its names: the events name it as it was called then.
 event_nodes(ev(V, Ps, Dest), Ns) :-
     memory_nodes(All),
-    include([N]>>( node_matches(V, Ps, Dest, N),
-                   \+ ( memory_ancestor(N, A), node_matches(V, Ps, Dest, A) ) ), All, Ns).
+    include([N]>>( once(( maplist(name_then, Ps, Ps1),
+                          node_matches(V, Ps1, Dest, N),
+                          \+ ( memory_ancestor(N, A), node_matches(V, Ps1, Dest, A) ) )) ), All, Ns).
+
+name_then(P, Q) :- ( Q = P ; alias_(Q, P), Q \== P ).     % alias_(Old, Now)
 
 node_matches(V, Ps, Dest, N) :-
     memory_node(N, K0),
