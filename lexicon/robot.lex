@@ -105,7 +105,13 @@ e since       cat SUB #A attr sub since
 e we          cat NP PRON attr pron we
 e began       cat ATTACH_Q VING attr task begin
 e begin       cat ATTACH_Q VING morph verb attr task begin
-e support     cat ATTACH_Q VING morph verb attr task support
+e support     cat ATTACH_Q VING RELV morph verb attr task support
+% "what does the box contain?", "a stack which contains ...": what is on it
+e contain     cat ATTACH_Q VING RELV morph verb attr task contain
+% "is it supported?", "what is the pyramid supported by?" (a question
+% predicate; "by" with the question word as its object)
+e supported   cat ATTACH_Q PADJ attr supported yes
+e supported_by cat ATTACH_Q PADJ attr supported by
 e why         cat WHY attr q why
 e when        cat WHY attr q when
 e before      cat SUB #A attr sub before

@@ -256,6 +256,7 @@ frame_items_(num, [W|_], Q, Q, Is) :- !,
     (   word_number(W, N) -> Is = [num(N)] ; Is = [] ).
 frame_items_(conj, [W|_], Q, Q, [C]) :- !, ( word_attr(W, conj, or) -> C = conj_or ; C = conj ).
 frame_items_(rel, _, Q, Q, [rel]) :- !.
+frame_items_(relv, [w(_, Stem, _, _, _)|_], Q, Q, [relv(Stem)]) :- !.
 frame_items_(endrel, _, Q, Q, [endrel]) :- !.
 frame_items_(neg, _, Q, Q, [neg]) :- !.
 frame_items_(decl, _, _, true, [decl]) :- !.
@@ -459,6 +460,7 @@ rel_body(NP, NP) --> [].
 
 rel_mod(relpred(As)) --> [pred(As)].
 rel_mod(rel(P, Obj)) --> [prep(P)], pp_object(Obj).
+rel_mod(rel(V, nps(O))) --> [relv(V)], nps(O).     % "which supports a pyramid"
 
 question_form(Items, question(Q, QNP, Subj, Preds, Exist)) :-
     Items = [q(Q)|Rest0],
@@ -505,6 +507,7 @@ on_table(W, N) :- part_support(W, N, on_table).
 rel_holds(W, on, A, B) :- \+ world_held(W, A), world_rests_on(W, A, B).
 rel_holds(W, under, A, B) :- \+ world_held(W, B), world_rests_on(W, B, A).
 rel_holds(W, P, A, B) :- memberchk(P, [at, in, with]), rel_holds(W, on, A, B).
+rel_holds(W, P, A, B) :- memberchk(P, [support, contain]), rel_holds(W, under, A, B).
 rel_holds(W, P, A, B) :- relation_word(P), relation_holds(W, P, A, B).
 
 %   Places and comparisons (relations.pl) that a preposition names.
@@ -651,6 +654,8 @@ mod_text(not(relpred(As)), X) :- !,
     mod_text(relpred(As), X0), atomic_list_concat([that, is|Vs], ' ', X0),
     atomic_list_concat([that, is, not|Vs], ' ', X).
 mod_text(not(M), X) :- !, mod_text(M, X0), atom_concat('not ', X0, X).
+mod_text(rel(V, nps([T|_])), X) :- memberchk(V, [support, contain]), !,
+    np_text(T, TT), format(atom(X), "which ~ws ~w", [V, TT]).
 mod_text(rel(P, nps([T|_])), X) :- !, np_text(T, TT), format(atom(X), "~w ~w", [P, TT]).
 mod_text(rel(P, loc(L)), X) :- !, list_text(L, LT), format(atom(X), "~w ~w", [P, LT]).
 mod_text(relpred(As), X) :- !,
@@ -1652,6 +1657,38 @@ save_words(F, Why) :-
    Questions
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
+%   Support: "what does the box contain?", "what does part5 support?" are
+%   "what is on ...?"; "does part8 contain part5?" is "is part5 on part8?";
+%   "what is the pyramid supported by?" and "is it supported?" say what
+%   holds the part up (part_support/3: a part, the table, the gripper).
+answer_question(Q, QNP, [S], Preds, E, W, D, Out, Focus) :-
+    select(ving(V, Obj), Preds, Rest), memberchk(V, [support, contain]), !,
+    (   Q == is, Obj = [O|_]
+    ->  answer_question(is, QNP, [O], [pp(on, nps([S]))|Rest], E, W, D, Out, Focus)
+    ;   Q == is
+    ->  answer_question(is, QNP, none, [pp(on, nps([S]))|Rest], true, W, D, Out, Focus)
+    ;   answer_question(Q, QNP, none, [pp(on, nps([S]))|Rest], E, W, D, Out, Focus)
+    ).
+answer_question(Q, QNP, none, Preds, E, W, D, Out, Focus) :-      % "which cube supports a pyramid?"
+    QNP \== none, select(ving(V, Obj), Preds, Rest), memberchk(V, [support, contain]), Obj = [_|_], !,
+    answer_question(Q, QNP, none, [pp(V, nps(Obj))|Rest], E, W, D, Out, Focus).
+answer_question(Q, _, [S], Preds, _, W, D, answer(T), N) :-
+    member(pred(As), Preds), member(supported-How, As), !,
+    part(W, D, S, N), part_support(W, N, Sup),
+    (   How == by, Q == what
+    ->  (   Sup = on(B) -> format(atom(T), "~w.", [B])
+        ;   Sup == on_table -> T = 'The table.'
+        ;   Sup == in_gripper -> T = 'The gripper.'
+        ;   T = 'Nothing.'
+        )
+    ;   Q == is
+    ->  (   Sup = on(B) -> format(atom(T), "Yes, by ~w.", [B])
+        ;   Sup == on_table -> T = 'Yes, by the table.'
+        ;   Sup == in_gripper -> T = 'Yes, by the gripper.'
+        ;   T = 'No.'
+        )
+    ;   refuse('What about it?')
+    ).
 answer_question(Q, QNP, Subj, _, Exist, W, _, answer(T), Focus) :-
     (   QNP \== none, memberchk(Q, [how, which]) -> NP = QNP
     ;   Q == is, Exist == true, Subj = [NP|_]
