@@ -120,9 +120,9 @@ e while       cat SUB #A attr sub while
 e you         cat NP PRON attr pron you
 e back        cat ATTACH_OBJ PRT ATTACH_Q QPRT attr prt back
 e do          cat QCOP ATTACH_Q COP attr q is
-e do_not      cat NOT
+e do_not      cat NOT ATTACH_Q SNOT
 e not         cat NOT ATTACH_Q NOTP
-e dont        cat NOT
+e dont        cat NOT ATTACH_Q SNOT
 e please      cat POLITE
 % indirect requests are commands; "can you" asks whether one could be done
 e could_you   cat POLITE
@@ -366,6 +366,9 @@ e inches      cat UNIT attr unit inch
 e and         cat #AND attr conj and
 e ,           cat #AND attr conj and
 e then        cat #A ANDCL POLITE attr conj then
+% "I own blocks which are not red, but I don't own ...": "but" joins
+% clauses as "and" does (the contrast is the user's, not the world's)
+e but         cat #A ANDCL POLITE attr conj and
 e called      cat CALLED
 e named       cat CALLED
 e that        cat RELC #A

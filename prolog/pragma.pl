@@ -580,8 +580,10 @@ denote(W, d(It, Chosen), NP, Ref) :-
         ->  Ref = set(Ns)
         ;   Ref = no_them
         )
-    ;   np_prop(NP, pron(any))
-    ->  world_objects(W, Ns), Ref = set(Ns)
+    ;   np_prop(NP, pron(any))              % "anything which supports a pyramid"
+    ->  world_objects(W, Ns0), NP = np(_, Mods),
+        include([N]>>forall(member(M, Mods), mod_holds(W, M, N, 0)), Ns0, Ns),
+        Ref = set(Ns)
     ;   np_prop(NP, pron(nothing))
     ->  Ref = set([])
     ;   np_prop(NP, pron(held))
@@ -1409,6 +1411,16 @@ statement([NP], [ving(own)|Items], W, D, Out, Focus) :-
     ),
     foldl([O, A0, A]>>( np_names(W, D, O, Ms), append(A0, Ms, A) ), ONPs, [], Ns),
     own_goals(Ns, Gs), Out = seq([goals(Gs), answer('I understand.')]), set_focus(Ns, Focus).
+statement([NP], [neg, ving(own)|Items], W, D, Out, Focus) :-      % "I don't own ..."
+    np_prop(NP, pron(me)), !,
+    (   phrase(nps(ONPs0), Items, Rest), attach_pps(ONPs0, Rest, ONPs) -> true
+    ;   refuse('What do you not own?')
+    ),
+    foldl([O, A0, A]>>( denote(W, D, O, R),
+                        ( R = set(Ms) -> true ; one_part(W, D, O, M, none) -> Ms = [M] ; Ms = [] ),
+                        append(A0, Ms, A) ), ONPs, [], Ns),
+    findall(set_attr(N, owner, none), member(N, Ns), Gs),
+    Out = seq([goals(Gs), answer('I understand.')]), set_focus(Ns, Focus).
 statement([SNP], [np(Ws)|Rest], _, _, Out, kind(S)) :-
     np_prop(SNP, new_word), np_prop(SNP, noun(S0)), !,
     (   np_prop(SNP, det(a)) -> true
@@ -2649,12 +2661,21 @@ request(Cs, D0, Status) :-
     (   nonvar(Msg)
     ->  ( Msg == '' -> true ; format("~w~n", [Msg]) ), Status = failed
     ;   ask_consent(Questions, Mode, Answers)
-    ->  perform_steps(Steps, Answers, Status0),
+    ->  once_said(Steps, [], Steps1),
+        perform_steps(Steps1, Answers, Status0),
         ( Status0 == ok -> set_discourse(D) ; true ),
         Status = Status0
     ;   Status = failed
     ).
 
+
+%   "I own ..., but I don't own ...": the same answer twice in one
+%   request ("I understand.") is said once.
+once_said([], _, []).
+once_said([say(T)|Ss], Said, Out) :- atom(T), !,
+    (   memberchk(T, Said) -> Out = Out1 ; Out = [say(T)|Out1] ),
+    once_said(Ss, [T|Said], Out1).
+once_said([S|Ss], Said, [S|Out]) :- once_said(Ss, Said, Out).
 
 %   The clauses one after another, each against the world the steps
 %   before it leave (rehearsed).  Questions collects the planner's own
