@@ -269,6 +269,12 @@ e no          cat NP DET attr det none
 e the_one_you_are_holding  cat NP PRON attr pron held
 e the_one_you_hold         cat NP PRON attr pron held
 e the_part_you_are_holding cat NP PRON attr pron held
+% "the one which I told you to pick up": the part of the last request
+% that was to pick one up (the event memory)
+e the_one_which_i_told_you_to_pick_up cat NP PRON attr pron told_fetch
+e the_one_that_i_told_you_to_pick_up  cat NP PRON attr pron told_fetch
+e the_one_i_told_you_to_pick_up       cat NP PRON attr pron told_fetch
+e the_one_i_asked_you_to_pick_up      cat NP PRON attr pron told_fetch
 e itself      cat NP PRON attr pron it
 e me          cat NP PRON attr pron me
 e i           cat DECL NP PRON attr pron me

@@ -557,7 +557,7 @@ mod_holds(W, rel(Prep, nps([T|_])), N, Depth) :-
 %   A relation's target: "the one you are holding" (and the other
 %   pronouns that name parts) as denote/4 reads it, else the phrase's parts.
 target_candidates(W, T, Depth, Bs) :-
-    (   np_prop(T, pron(P)), memberchk(P, [held, any, nothing])
+    (   np_prop(T, pron(P)), memberchk(P, [held, any, nothing, told_fetch])
     ->  denote(W, d(none, []), T, Ref),
         ( Ref = one(B) -> Bs = [B] ; Ref = set(Bs0) -> Bs = Bs0 ; Bs = [] )
     ;   np_candidates(W, T, Depth, Bs)
@@ -574,7 +574,13 @@ np_candidates(W, NP, Depth, Ns) :-
 %   no_it, create(Name), none(Text), which(Text, Names), not_rel(...).
 denote(W, d(It, Chosen), NP, Ref) :-
     (   np_prop(NP, pron(it))
-    ->  ( it_name(It, N), world_object(W, N, _, _, _) -> Ref = one(N) ; Ref = no_it )
+    ->  (   it_name(It, N), world_object(W, N, _, _, _) -> Ref = one(N)
+        ;   It = set(Ns0), include([N]>>world_object(W, N, _, _, _), Ns0, Ns), Ns = [_, _|_]
+        ->  (   member(N, Chosen), memberchk(N, Ns) -> Ref = one(N)
+            ;   Ref = which(part, Ns)      % "it" after an answer naming several: which?
+            )
+        ;   Ref = no_it
+        )
     ;   np_prop(NP, pron(them))
     ->  (   It = set(Ns0), include([N]>>world_object(W, N, _, _, _), Ns0, Ns), Ns \== []
         ->  Ref = set(Ns)
@@ -588,6 +594,13 @@ denote(W, d(It, Chosen), NP, Ref) :-
     ->  Ref = set([])
     ;   np_prop(NP, pron(held))
     ->  world_held(W, H), ( H == nothing -> Ref = not_holding ; Ref = one(H) )
+    ;   np_prop(NP, pron(told_fetch))
+    ->  (   memory_requests(Rs), reverse(Rs, Rs1), member(R, Rs1),
+            memory_node(R, request(_, _, Gs)), memberchk(fetch(P0), Gs), !,
+            ( alias_(P0, P) -> true ; P = P0 ), world_object(W, P, _, _, _)
+        ->  Ref = one(P)
+        ;   Ref = error('You have not told me to pick anything up.')
+        )
     ;   np_prop(NP, pron(P))
     ->  Ref = special(P)
     ;   \+ np_is_part(NP)
