@@ -131,6 +131,12 @@ e will_you    cat POLITE
 e can_you_please cat POLITE
 e kindly      cat POLITE
 e can_you     cat CAN
+% "can a pyramid support a pyramid?", "can the table pick up blocks?":
+% a general question of what things can do (Pragma's capability rules)
+e can         cat CAN
+e be_supported_by cat ATTACH_Q VING attr task supported_by
+e be_put_on   cat ATTACH_Q VING attr task supported_by
+e be_stacked_on cat ATTACH_Q VING attr task supported_by
 e are_you_able_to cat CAN
 % the courtesies (Pragma answers them)
 e there_are   cat CLAIM attr claim yes
@@ -290,6 +296,11 @@ e on_top_of   cat #PREP attr prep on_top_of
 e above       cat #PREP attr prep above
 e over        cat #PREP attr prep above
 e upon        cat #PREP attr prep on
+% "which cube is sitting on the table?": a posture verb with "on" is "on"
+e sitting_on   cat #PREP attr prep on
+e resting_on   cat #PREP attr prep on
+e standing_on  cat #PREP attr prep on
+e lying_on     cat #PREP attr prep on
 e at          cat #PREP attr prep at
 e to          cat #PREP attr prep to
 e in          cat #PREP attr prep in

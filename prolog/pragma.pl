@@ -397,6 +397,9 @@ clause_form(Frames, Forms) :-
     ;   memberchk(conj_or, Items1),
         \+ ( member(np(Ws), Items1), member(w(_, _, _, _, As), Ws), memberchk(det-either, As) )
     ->  Forms = [refused('I can choose between parts only with "either ... or": "either a green cube or a pyramid".')]
+    ;   Items1 = [can, decl|Rest], phrase(nps([S]), Rest, [ving(V)|Rest1])
+    ->  ( phrase(nps(O), Rest1, _) -> true ; O = [] ),
+        Forms = [general_can(S, V, O)]
     ;   Items1 = [decl|Rest]
     ->  phrase(nps(Subj), Rest, Rest1), Forms = [statement(Subj, Rest1)]
     ;   Items1 = [claim|Rest]
@@ -788,6 +791,8 @@ focus_discourse(Out, Focus, d(It0, C), d(It, C)) :-
 
 form_outcome(social(K), _, _, answer(T), keep) :- !, social_answer(K, T).
 form_outcome(refused(T), _, _, error(T), keep) :- !.
+form_outcome(general_can(S, V, O), W, _, answer(T), keep) :- !,
+    catch(general_can(S, V, O, W, T), stop(error(T)), true).
 form_outcome(statement(Subj, Rest), W, D, Out, Focus) :- !,
     catch(statement(Subj, Rest, W, D, Out, Focus), stop(Out0), ( Out = Out0, Focus = keep )).
 form_outcome(claim(NP, Preds), W, D, answer(T), Focus) :- !,
@@ -827,6 +832,31 @@ capability_answer(Gs, W, T) :-
         (   Gs = [G] -> goal_english(G, E), format(atom(T), "No, I cannot ~w: ~w.", [E, RT])
         ;   format(atom(T), "No, I cannot do that: ~w.", [RT])
         )
+    ).
+
+%   "can the table pick up blocks?", "can a pyramid support a pyramid?",
+%   "can a pyramid be supported by a block?": what kinds of things can do,
+%   by the cell's rules: only the arm moves parts, and nothing stays on a
+%   pyramid (its point), while anything stays on a flat top.  About the
+%   kinds the phrases name (every part they fit), not one part.
+general_can(S, V, O, W, T) :-
+    (   memberchk(V, [pick, lift, grab, take, fetch, get, hold, grasp, grip, move, put, place,
+                      set, bring, carry, stack, pile, build, assemble, remove, release, drop,
+                      rotate, turn, open, close])
+    ->  (   memberchk_kind(S, [arm, gripper]) -> T = 'Yes.'
+        ;   T = 'No: only my gripper moves parts.'
+        )
+    ;   memberchk(V, [support, be_supported_by, be_put_on, be_stacked_on]), O = [ONP|_]
+    ->  (   V == support -> Below = S, Above = ONP ; Below = ONP, Above = S ),
+        (   \+ np_is_part(Below) -> memberchk_kind(Below, [table]), T = 'Yes.'
+        ;   np_candidates(W, Below, 0, Bs), np_candidates(W, Above, 0, As),
+            (   Bs == [] -> np_description(Below, BT), format(atom(T), "I don't know: I see no ~w.", [BT])
+            ;   As == [] -> np_description(Above, AT), format(atom(T), "I don't know: I see no ~w.", [AT])
+            ;   exclude([N]>>attr_value(W, N, shape, pyramid), Bs, []) -> T = 'No: nothing stays on a pyramid.'
+            ;   T = 'Yes.'
+            )
+        )
+    ;   T = 'I don''t know.'
     ).
 
 %   "how many things are on top of part3?": directly on, or anywhere up
