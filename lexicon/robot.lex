@@ -403,6 +403,9 @@ e does        cat QCOP #A COP attr q is
 % sentence reads as before.
 e do          cat ATTACH_Q VING morph verb attr task do
 e that        cat NP PRON attr pron that
+% "that cube": a demonstrative determiner, the part last spoken of when
+% it fits, else as "the" (third entry: relative "that" stays first)
+e that        cat NP DET attr det that
 % ---- the end
 e .           cat #END
 e ?           cat #END

@@ -610,7 +610,10 @@ denote(W, d(It, Chosen), NP, Ref) :-
     ->  np_kind(NP, K), Ref = special(K)
     ;   np_candidates(W, NP, 0, Ns0),
         compared(W, It, NP, Ns0, Ns),
-        denote_(W, NP, Ns, Chosen, Ref)
+        (   np_prop(NP, det(that)), it_name(It, N), memberchk(N, Ns)
+        ->  Ref = one(N)                    % "that cube": the one spoken of
+        ;   denote_(W, NP, Ns, Chosen, Ref)
+        )
     ).
 
 %   "a bigger one": bigger than the part last spoken of ("it"), or else
@@ -805,8 +808,8 @@ form_outcome(capability(Fs), W, D0, Out, Focus) :- !,
     ;   Out = Out0                         % a question back first
     ).
 form_outcome(question(Q, QNP, S, Ps, E), W, D, Out, Focus) :-
-    on_top_of_reading(question(Q, QNP, S, Ps, E), W, D, Out0), !,
-    Out = Out0, Focus = keep.
+    on_top_of_reading(question(Q, QNP, S, Ps, E), W, D, Out0, Focus0), !,
+    Out = Out0, ( var(Focus0) -> Focus = keep ; Focus = Focus0 ).
 form_outcome(question(Q, QNP, S, Ps, E), W, D, Out, Focus) :- !,
     catch(answer_question(Q, QNP, S, Ps, E, W, D, Out, Focus), stop(Out0),
           ( Out = Out0, Focus = keep )).
@@ -863,18 +866,18 @@ general_can(S, V, O, W, T) :-
 %   its pile?  When the two readings answer differently and the user has
 %   not chosen, the question back asks (numbered); otherwise the
 %   question is answered with the reading chosen, or either.
-on_top_of_reading(Form, W, D, Out) :-
+on_top_of_reading(Form, W, D, Out, Focus) :-
     (   sub_term(pp(on_top_of, Obj), Form) -> true ; sub_term(rel(on_top_of, Obj), Form) ), !,
     D = d(_, Chosen),
     (   memberchk(reading(on_top_of, R), Chosen)
-    ->  replace_prep(on_top_of, R, Form, F1), form_outcome(F1, W, D, Out, _)
+    ->  replace_prep(on_top_of, R, Form, F1), form_outcome(F1, W, D, Out, Focus)
     ;   Obj = nps([NP|_]), np_is_part(NP), np_candidates(W, NP, 0, Bs),
         world_objects(W, All),
         member(B, Bs), member(X, All), rel_holds(W, above, X, B), \+ rel_holds(W, on, X, B)
     ->  pp_target_text(Obj, TT),            % some part is above one, not on it
         format(atom(Ph), "on top of ~w", [TT]),
         Out = ask(reading(on_top_of, Ph))
-    ;   replace_prep(on_top_of, on, Form, F1), form_outcome(F1, W, D, Out, _)
+    ;   replace_prep(on_top_of, on, Form, F1), form_outcome(F1, W, D, Out, Focus)
     ).
 
 replace_prep(P0, P, T0, T) :-
@@ -2108,6 +2111,7 @@ past_event(_, _, do, keep) --> [ving(S)], { do_stem(S) }, !.
 past_event(W, D, ev(V, Ps, Dest), Focus) -->
     [ving(Stem)], prts(_),
     { event_verb(Stem, V) },
+    ( { V == clear }, [prep(from)] -> [] ; [] ),      % "clear off part3"
     event_objects(W, D, Ps0),
     event_dest(W, D, Dest0),
     more_pps(W, D, Ons),
@@ -2121,7 +2125,7 @@ past_event(W, D, ev(V, Ps, Dest), Focus) -->
     ->  refuse('Which part? For example, "why did you move part1?"')
     ;   true
     },
-    { Ps = [P|_] -> Focus = P ; Focus = keep }.
+    { Ps = [P|_], atom(P) -> Focus = P ; Focus = keep }.
 
 do_stem(do).
 do_stem(doing).
@@ -2150,9 +2154,14 @@ event_part(W, D, NP, [P]) :- past_part(W, D, NP, P).
 %   A part named in a question about the past may be one that is no
 %   longer in the world (fastened into another, removed): its name is
 %   enough when a remembered world has it.
+%   A description that fits several parts ("the green one") is
+%   alt(Names, Text): the memory looks for an event with any of them.
 past_part(W, D, NP, P) :-
     (   np_prop(NP, name(N)), \+ world_object(W, N, _, _, _), remembered_part(N)
     ->  P = N
+    ;   \+ np_prop(NP, name(_)), \+ np_prop(NP, pron(_)),
+        denote(W, D, NP, which(_, Ns))
+    ->  np_text(NP, T), P = alt(Ns, T)
     ;   part(W, D, NP, P)
     ).
 
@@ -2266,11 +2275,15 @@ event_node(E, N) :-
 %   by any of its names: the events name it as it was called then.
 event_nodes(ev(V, Ps, Dest), Ns) :-
     memory_nodes(All),
-    include([N]>>( once(( maplist(name_then, Ps, Ps1),
-                          node_matches(V, Ps1, Dest, N),
-                          \+ ( memory_ancestor(N, A), node_matches(V, Ps1, Dest, A) ) )) ), All, Ns).
+    include([N]>>( once(( maplist(name_then, Ps, Ps1), dest_then(Dest, Dest1),
+                          node_matches(V, Ps1, Dest1, N),
+                          \+ ( memory_ancestor(N, A), node_matches(V, Ps1, Dest1, A) ) )) ), All, Ns).
 
+name_then(alt(Ns, _), Q) :- !, member(P, Ns), name_then(P, Q).
 name_then(P, Q) :- ( Q = P ; alias_(Q, P), Q \== P ).     % alias_(Old, Now)
+
+dest_then(on(B), on(Q)) :- !, name_then(B, Q).
+dest_then(D, D).
 
 node_matches(V, Ps, Dest, N) :-
     memory_node(N, K0),
@@ -2306,7 +2319,9 @@ moved_part(_, putOn(P, _), P).
 moved_part(N, placeAt(_), P) :- memory_world_before(N, W), world_held(W, P).
 
 %   "I never dropped part2."
-never_text(V, Ps, Dest, T) :-
+never_text(V, Ps0, Dest0, T) :-
+    maplist([P0, P1]>>( P0 = alt(_, X) -> P1 = X ; P1 = P0 ), Ps0, Ps),
+    ( Dest0 = on(alt(_, X)) -> Dest = on(X) ; Dest = Dest0 ),
     verb_past(V, VP),
     (   Ps = [P|Ons]
     ->  maplist([X, Y]>>format(atom(Y), " on ~w", [X]), Ons, OTs),
