@@ -93,6 +93,12 @@ e find        cat VERB attr task find
 e undo        cat VERB attr task undo
 e touch       cat ATTACH_Q VING morph verb attr task touch
 e clear       cat ATTACH_Q VING VERB morph verb attr task clear
+e clean       cat ATTACH_Q VING VERB morph verb attr task clear
+% "before you started to clean it off": the start of an event is the event
+% "clean it off": a particle after a question's object (second entry)
+e off         cat #A QPRT attr prt off
+e started_to  cat ATTACH_Q QPRT attr prt start
+e began_to    cat ATTACH_Q QPRT attr prt start
 e doing       cat ATTACH_Q VING attr task do
 e done        cat ATTACH_Q VING attr task do
 e did         cat QCOP #A COP attr q did attr tense past
@@ -141,6 +147,10 @@ e are_you_able_to cat CAN
 % the courtesies (Pragma answers them)
 e there_are   cat CLAIM attr claim yes
 e there_is    cat CLAIM attr claim yes
+% "there were five blocks to the left of the box then": a claim about the
+% world before the event last spoken of (the event memory)
+e there_were  cat CLAIM attr claim past
+e there_was   cat CLAIM attr claim past
 e thank_you   cat SOCIAL attr social thanks
 e thanks      cat SOCIAL attr social thanks
 e thank_you_very_much cat SOCIAL attr social thanks
@@ -383,6 +393,8 @@ e inches      cat UNIT attr unit inch
 e and         cat #AND attr conj and
 e ,           cat #AND attr conj and
 e then        cat #A ANDCL POLITE attr conj then
+% "... then.": at the time spoken of, at the end of a question or claim
+e then        cat #A QPRT attr prt then
 % "I own blocks which are not red, but I don't own ...": "but" joins
 % clauses as "and" does (the contrast is the user's, not the world's)
 e but         cat #A ANDCL POLITE attr conj and

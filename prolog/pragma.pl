@@ -260,7 +260,8 @@ frame_items_(relv, [w(_, Stem, _, _, _)|_], Q, Q, [relv(Stem)]) :- !.
 frame_items_(endrel, _, Q, Q, [endrel]) :- !.
 frame_items_(neg, _, Q, Q, [neg]) :- !.
 frame_items_(decl, _, _, true, [decl]) :- !.
-frame_items_(claim, _, _, true, [claim]) :- !.
+frame_items_(claim, [W|_], _, true, Is) :- !,
+    ( word_attr(W, claim, past) -> Is = [claim(past)] ; Is = [claim] ).
 frame_items_(there, _, Q, Q, [there]) :- !.
 frame_items_(pred, Ws, Q, Q, [pred(As)]) :- !,
     foldl([w(_,_,_,_,A), As0, As1]>>append(As0, A, As1), Ws, [], As).
@@ -402,6 +403,8 @@ clause_form(Frames, Forms) :-
         Forms = [general_can(S, V, O)]
     ;   Items1 = [decl|Rest]
     ->  phrase(nps(Subj), Rest, Rest1), Forms = [statement(Subj, Rest1)]
+    ;   Items1 = [claim(past)|Rest]
+    ->  phrase(nps([CNP|_]), Rest, Rest1), phrase(preds(Ps), Rest1), Forms = [claim_past(CNP, Ps)]
     ;   Items1 = [claim|Rest]
     ->  phrase(nps([CNP|_]), Rest, Rest1), phrase(preds(Ps), Rest1), Forms = [claim(CNP, Ps)]
     ;   memberchk(q(_), Items1)
@@ -798,6 +801,12 @@ form_outcome(general_can(S, V, O), W, _, answer(T), keep) :- !,
     catch(general_can(S, V, O, W, T), stop(error(T)), true).
 form_outcome(statement(Subj, Rest), W, D, Out, Focus) :- !,
     catch(statement(Subj, Rest, W, D, Out, Focus), stop(Out0), ( Out = Out0, Focus = keep )).
+form_outcome(claim_past(NP, Preds), _, D, answer(T), Focus) :- !,
+    %   "then": the world before the event in focus (what the last
+    %   question about the past was about), or before the last request
+    catch(( focus_node(N), memory_world_before(N, W0),
+            claim_answer(NP, Preds, W0, D, T0, Focus),
+            past_tense(T0, T) ), stop(error(T)), Focus = keep).
 form_outcome(claim(NP, Preds), W, D, answer(T), Focus) :- !,
     catch(claim_answer(NP, Preds, W, D, T, Focus), stop(error(T)), Focus = keep).
 form_outcome(capability(Fs), W, D0, Out, Focus) :- !,
@@ -1542,6 +1551,10 @@ claim_answer(NP, Preds, W, D, T, Focus) :-
     ;   format(atom(T), "Yes: ~w.", [NT])
     ).
 
+past_tense(T0, T) :-
+    foldl([A-B, X0, X]>>( atomic_list_concat(Ps, A, X0), atomic_list_concat(Ps, B, X) ),
+          ['there are'-'there were', 'there is'-'there was'], T0, T).
+
 %   The piles of the world a stack definition fits: [Bottom, ..., Top],
 %   a pile standing on the table, one part on each, as many parts as the
 %   definition names, each part fitting a different one of its units.
@@ -2035,7 +2048,7 @@ odd_question(Clause, 'I don''t understand the question.') :-
 %   past_clause(+Clause, +W, +D0, -D, -Outcome) is semidet.
 past_clause(Clause, W, D0, D, Out) :-
     clause_items(Clause, Items0),
-    exclude(==(neg), Items0, Items),
+    exclude([I]>>( I == neg ; I == prt(start) ), Items0, Items),
     past_items(Items),
     (   catch(past_form(Items, W, D0, Out0, Focus), stop(Out1), ( Out0 = Out1, Focus = keep ))
     ->  (   Out0 = ask(create(N)) -> format(atom(T), "There is no ~w in the world.", [N]), Out = error(T)
@@ -2147,6 +2160,8 @@ more_pps(W, D, [B|Bs]) --> [prep(on), np(Ws)], !,
     { np_of(Ws, NP), past_part(W, D, NP, B) }, more_pps(W, D, Bs).
 more_pps(W, D, Bs) --> [prep(_), np(_)], !, more_pps(W, D, Bs).
 more_pps(W, D, Bs) --> [prep(_), loc(_)], !, more_pps(W, D, Bs).
+more_pps(_, _, []) --> [prep(from)], !.          % "clean it off"
+more_pps(_, _, []) --> [prt(off)], !.
 more_pps(_, _, []) --> [].
 
 event_part(W, D, NP, [P]) :- past_part(W, D, NP, P).
@@ -2175,7 +2190,7 @@ event_verb(S, put) :- memberchk(S, [put, place, set]), !.
 event_verb(stack, stack) :- !.
 event_verb(S, drop) :- memberchk(S, [drop, release]), !.
 event_verb(touch, touch) :- !.
-event_verb(clear, clear) :- !.
+event_verb(S, clear) :- memberchk(S, [clear, clean]), !.
 event_verb(assemble, assemble) :- !.
 event_verb(S, mate) :- memberchk(S, [mate, screw]), !.
 event_verb(S, fasten) :- memberchk(S, [fasten, glue, weld]), !.
@@ -2247,7 +2262,7 @@ recall(count_touched(E), T) :- !,
     event_node(E, N), memory_touched(N, Ps),
     count_text(Ps, T).
 recall(past_on(P, Sub, E), T) :- !,
-    event_node(E, N),
+    event_node(E, N), set_event_focus(N),           % "then" is now that time
     (   Sub == after -> memory_world_after(N, W) ; memory_world_before(N, W) ),
     findall(O, ( world_object(W, O, _, _, _), rel_holds(W, on, O, P) ), Os),
     (   Os == [] -> T = 'Nothing.' ; names_text(Os, ' and ', OT), format(atom(T), "~w.", [OT]) ).
