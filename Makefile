@@ -91,9 +91,10 @@ suite-web:
 suite-man:
 	$(call suite,man pages,sh tests/man.sh)
 # The dialogues (tests/dialogue/): SHRDLU's 44 turns on tests/worlds/shrdlu.pl
-# ("N/44 turns pass"), and the event memory's own questions.
+# ("N/44 turns pass"), the event memory's own questions, and other wordings
+# of what the SHRDLU turns needed (shrdlu_words.txt).
 suite-dialogue:
-	$(call suite,dialogues (tests/dialogue),sh tests/dialogue/run.sh tests/dialogue/shrdlu.txt && sh tests/dialogue/run.sh tests/dialogue/memory.txt)
+	$(call suite,dialogues (tests/dialogue),sh tests/dialogue/run.sh tests/dialogue/shrdlu.txt && sh tests/dialogue/run.sh tests/dialogue/memory.txt && sh tests/dialogue/run.sh tests/dialogue/shrdlu_words.txt)
 suite-install:
 	$(call suite,staged install,sh tests/install.sh)
 suite-live:

@@ -1936,6 +1936,9 @@ pred_holds(W, _, pp(_, loc(L)), N) :- !, at_point(W, N, L).
 pred_holds(W, D, pp(P, nps([T|_])), N) :- !,
     (   np_kind(T, table) -> P == on, on_table(W, N)
     ;   memberchk_kind(T, [gripper, arm]) -> world_held(W, N)
+    ;   np_prop(T, det(a)), np_is_part(T), \+ np_prop(T, cmp(_))
+    ->  np_candidates(W, T, 0, Bs),       % "a pyramid": any of them
+        member(B1, Bs), rel_holds(W, P, N, B1), !
     ;   denote(W, D, T, Ref),
         (   Ref = one(B) -> Bs = [B]
         ;   Ref = set(Bs) -> true
