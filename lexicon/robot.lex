@@ -362,7 +362,8 @@ e as          cat #PREP attr prep as
 % ---- numbers, coordinates, names, units
 class number  cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q NUMBER
 class coord   cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q COORD
-class name    cat DECL ATTACH_OBJ OBJ2 NP NAME
+% a quoted word after a determiner is a noun being defined: a "steeple" is ...
+class name    cat DECL ATTACH_OBJ OBJ2 NP NAME NOUN
 % a word no entry spells: a name ("call part3 superblock") or a noun being
 % defined ("a tower is a stack of three parts"); Pragma says "I don't know
 % the word" when it is neither (tokens carry the spelling suggestions)
@@ -395,6 +396,7 @@ e ,           cat #AND attr conj and
 e then        cat #A ANDCL POLITE attr conj then
 % "... then.": at the time spoken of, at the end of a question or claim
 e then        cat #A QPRT attr prt then
+e now         cat #A QPRT attr prt now
 % "I own blocks which are not red, but I don't own ...": "but" joins
 % clauses as "and" does (the contrast is the user's, not the world's)
 e but         cat #A ANDCL POLITE attr conj and

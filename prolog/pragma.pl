@@ -323,6 +323,9 @@ np_props([w(Tok, Stem, Suf, P, As)|Ws], Called, Props, Text) :-
         ;   Props1 = [name(Name)|Ps], Text = [Name|Ts]
         ),
         np_props(Ws, false, Ps, Ts)
+    ;   P == 'NOUN', unquote(Tok, Noun), Noun \== Tok     % a "steeple": a noun being defined
+    ->  Props = [noun(Noun), new_word, kind(part)|Ps], Text = [Noun|Ts],
+        np_props(Ws, Called, Ps, Ts)
     ;   memberchk(P, ['DET', 'ADJ', 'NOUN', 'PRON'])
     ->  Text = [Tok|Ts],
         word_props(P, Stem, Suf, As, Props, Ps),
@@ -392,7 +395,8 @@ clause_form(Frames, Forms) :-
     clause_items(Frames, Items0),
     %   "do not ..." negates the command; a "not" after a copula (in a
     %   question or a relative clause) negates the predicate after it.
-    leading_negs(Items0, Items1, Neg),
+    leading_negs(Items0, Items10, Neg),
+    exclude(==(prt(now)), Items10, Items1),          % "are there any steeples now?"
     (   memberchk(social(K), Items1)
     ->  Forms = [social(K)]
     ;   memberchk(conj_or, Items1),
@@ -1484,7 +1488,10 @@ statement([SNP], [np(Ws)|Rest], _, _, Out, kind(S)) :-
     ( atom_concat(S1, s, S0), np_prop(SNP, plural) -> S = S1 ; S = S0 ),
     np_words(Ws, DNP),
     (   np_prop(DNP, noun(K)), memberchk(K, [stack, pile])
-    ->  (   Rest = [prep(of)|Rest1], phrase(nps(PNPs), Rest1, [])
+    ->  (   (   Rest = [prep(of)|Rest1]
+            ;   Rest = [rel, relv(contain)|Rest0], exclude(==(endrel), Rest0, Rest1)   % "a stack which contains ..."
+            ),
+            phrase(nps(PNPs), Rest1, [])
         ->  maplist(stack_unit, PNPs, Specs), Def = stack(Specs)
         ;   refuse('Say what the stack is made of: "a ~w is a stack of three parts".', [S])
         )
@@ -1604,15 +1611,28 @@ build_goals(W, S, stack(Specs), Out) :- !,
     length(Units, N),
     (   N < 2 -> refuse('A stack of one part is just the part.') ; true ),
     world_objects(W, All),
+    %   the free parts first (on the table, nothing on them); then any part
+    %   not held: the planner clears what is on it and fetches it
     include([P]>>( part_support(W, P, on_table), world_on_top_of(W, P, []) ), All, Free),
-    (   length(Chosen, N), choose_units(W, Units, Free, Chosen)
+    world_held(W, H),
+    exclude([P]>>( memberchk(P, Free) ; P == H ), All, Others),
+    append(Free, Others, Cands),
+    (   length(Chosen, N), choose_units(W, Units, Cands, Chosen),
+        exclude([P]>>attr_value(W, P, shape, pyramid), Chosen, Flat), length(Flat, NF), NF >= N - 1
     ->  true
-    ;   length(Free, F), number_text(N, NT),
-        refuse('I need ~w free parts of the right kind for a ~w, and I cannot find them (~d parts are free).', [NT, S, F])
+    ;   number_text(N, NT),
+        refuse('I need ~w parts of the right kind for a ~w, and I cannot find them.', [NT, S])
     ),
-    maplist([P, A-P]>>( world_object_box(W, P, box(X0,X1,Y0,Y1,_,_)), A is -(X1-X0)*(Y1-Y0) ), Chosen, Ks),
+    %   the biggest footprint at the bottom, a pyramid on top (nothing
+    %   stays on one)
+    maplist([P, (Py-A)-P]>>( world_object_box(W, P, box(X0,X1,Y0,Y1,_,_)), A is -(X1-X0)*(Y1-Y0),
+                             ( attr_value(W, P, shape, pyramid) -> Py = 1 ; Py = 0 ) ), Chosen, Ks),
     keysort(Ks, Sorted), pairs_values(Sorted, [Bottom|Up]),
-    stack_goals(W, Bottom, Up, Gs),
+    (   memberchk(Bottom, Free) -> stack_goals(W, Bottom, Up, Gs)
+    ;   place_spot(W, on, Bottom, table, spot_reachable, L)
+    ->  stack_goals_at(Bottom, Up, L, Gs)
+    ;   refuse('I can find no free place on the table for a ~w.', [S])
+    ),
     pile_text([Bottom|Up], PT),
     format(atom(T), "I will build a ~w: ~w.", [S, PT]),
     Out = seq([answer(T), goals(Gs)]).
@@ -1623,6 +1643,11 @@ choose_units(_, [], _, []).
 choose_units(W, [U|Us], Free, [P|Ps]) :-
     select(P, Free, Rest), np_matches(W, U, P, 1),
     choose_units(W, Us, Rest, Ps).
+
+%   A bottom part that is not free is brought to a free spot L first.
+stack_goals_at(C, [B, A], L, [stack(A, B, C, L)]) :- !.
+stack_goals_at(C, Up, L, [fetchFromTo(C, L)|Gs]) :-
+    foldl([P, Prev-G0, P-G]>>append(G0, [putOn(P, Prev)], G), Up, C-[], _-Gs).
 
 stack_goals(W, C, [B, A], [stack(A, B, C, L)]) :- !, world_object(W, C, L, _, _).
 stack_goals(_, B, Up, Gs) :-
@@ -2045,7 +2070,8 @@ set_event_focus(N) :- retractall(event_focus_(_)), assertz(event_focus_(N)).
 %   is asked back about: on_top_of_reading/4.)
 odd_question(Clause, 'I don''t understand the question.') :-
     memberchk(frame(q, _), Clause),
-    member(frame(_, Ws), Clause), member(w(_,_,_,'QPRT',_), Ws),
+    member(frame(_, Ws), Clause), member(w(_,_,_,'QPRT',As), Ws),
+    \+ ( memberchk(prt-P, As), memberchk(P, [now, then]) ),       % times, not particles
     \+ ( member(frame(act, AWs), Clause), member(w(_,_,_,'VING',_), AWs) ).
 
 %   past_clause(+Clause, +W, +D0, -D, -Outcome) is semidet.

@@ -119,7 +119,7 @@ same "rename: later sentences and answers" "goal: rename(part3,superblock) | ans
 same "define and build" "answer: I understand: a tower is a stack of three parts. | answer: No. | answer: I will build a tower: part1 on part2 on part3. | goal: stack(part1,part2,part3,[8,0,0]) | answer: Yes: part1 on part2 on part3." \
   "$(q "a tower is a stack of three parts" "are there any towers?" "build one" "are there any towers?")"
 same "define: a kind of part" "answer: I understand: a widget is a red cube. | goal: fetch(part1)" "$(q "a widget is a red cube" "pick up the widget")"
-same "build: not enough parts" "answer: I understand: a tower is a stack of four parts. | I need four free parts of the right kind for a tower, and I cannot find them (3 parts are free)." \
+same "build: not enough parts" "answer: I understand: a tower is a stack of four parts. | I need four parts of the right kind for a tower, and I cannot find them." \
   "$(q "a tower is a stack of four parts" "build a tower")"
 same "ownership" "goal: set_attr(part1,owner,user) | answer: I understand. | answer: Yes. | answer: No. | answer: part1." \
   "$(q "part1 is mine" "do i own part1?" "do i own part2?" "which parts do i own?")"
