@@ -284,6 +284,11 @@ e no          cat NP DET attr det none
 % "than the one you are holding": the part in the gripper
 e the_one_you_are_holding  cat NP PRON attr pron held
 e the_one_you_hold         cat NP PRON attr pron held
+% "the thing that supports it" in a relative clause: what holds up the
+% part the clause is about (a part, or the table)
+e the_thing_that_supports_it  cat NP PRON attr pron supporter
+e the_thing_which_supports_it cat NP PRON attr pron supporter
+e the_one_that_supports_it    cat NP PRON attr pron supporter
 e the_part_you_are_holding cat NP PRON attr pron held
 % "the one which I told you to pick up": the part of the last request
 % that was to pick one up (the event memory)
@@ -399,7 +404,7 @@ e then        cat #A QPRT attr prt then
 e now         cat #A QPRT attr prt now
 % "I own blocks which are not red, but I don't own ...": "but" joins
 % clauses as "and" does (the contrast is the user's, not the world's)
-e but         cat #A ANDCL POLITE attr conj and
+e but         cat ATTACH_PO ATTACH_OBJ ATTACH_Q RELAND ATTACH_PO ATTACH_OBJ ATTACH_Q RELEND ATTACH_PO ATTACH_OBJ ATTACH_Q ANDCL POLITE attr conj and
 e called      cat CALLED
 e named       cat CALLED
 e that        cat RELC #A

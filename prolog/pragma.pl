@@ -257,6 +257,7 @@ frame_items_(num, [W|_], Q, Q, Is) :- !,
 frame_items_(conj, [W|_], Q, Q, [C]) :- !, ( word_attr(W, conj, or) -> C = conj_or ; C = conj ).
 frame_items_(rel, _, Q, Q, [rel]) :- !.
 frame_items_(relv, [w(_, Stem, _, _, _)|_], Q, Q, [relv(Stem)]) :- !.
+frame_items_(reland, _, Q, Q, [reland]) :- !.
 frame_items_(endrel, _, Q, Q, [endrel]) :- !.
 frame_items_(neg, _, Q, Q, [neg]) :- !.
 frame_items_(decl, _, _, true, [decl]) :- !.
@@ -464,9 +465,13 @@ rel_clause(NP0, NP) -->
     [rel], !, rel_body(NP0, NP1), ( [endrel] -> [] ; [] ), { NP = NP1 }.
 rel_clause(NP, NP) --> [].
 
-rel_body(NP0, NP) --> [neg], rel_mod(M), !, { np_add_mod(NP0, not(M), NP) }.
-rel_body(NP0, NP) --> rel_mod(M), !, { np_add_mod(NP0, M, NP) }.
+rel_body(NP0, NP) --> [neg], rel_mod(M), !, { np_add_mod(NP0, not(M), NP1) }, rel_more(NP1, NP).
+rel_body(NP0, NP) --> rel_mod(M), !, { np_add_mod(NP0, M, NP1) }, rel_more(NP1, NP).
 rel_body(NP, NP) --> [].
+
+%   "... but is not as wide as ...": more predicates of the same clause
+rel_more(NP0, NP) --> [reland], !, rel_body(NP0, NP).
+rel_more(NP, NP) --> [].
 
 rel_mod(relpred(As)) --> [pred(As)].
 rel_mod(rel(P, Obj)) --> [prep(P)], pp_object(Obj).
@@ -555,6 +560,17 @@ mod_holds(W, relpred(As), N, _) :-
 mod_holds(W, rel(_, loc(P)), N, _) :- at_point(W, N, P).
 mod_holds(_, rel(_, none), _, _).
 mod_holds(_, rel(_, num(_)), _, _) :- fail.
+mod_holds(W, rel(Prep, nps([T|_])), N, _) :-
+    np_prop(T, pron(supporter)), !,               % "the thing that supports it"
+    part_support(W, N, S),
+    (   S = on(B) -> rel_holds(W, Prep, N, B)
+    ;   S == on_table -> comparison(Prep, _, <)     % the table is bigger every way
+    ).
+mod_holds(W, rel(Prep, nps([T|_])), N, Depth) :-
+    Depth < 4, quantified(T, all), np_is_part(T), \+ np_prop(T, pron(_)), !,
+    D1 is Depth + 1,                              % "bigger than every pyramid"
+    np_candidates(W, T, D1, Bs0), exclude(==(N), Bs0, Bs),
+    Bs = [_|_], forall(member(B, Bs), rel_holds(W, Prep, N, B)).
 mod_holds(W, rel(Prep, nps([T|_])), N, Depth) :-
     Depth < 4,
     (   np_kind(T, table)
@@ -684,7 +700,8 @@ mod_text(not(relpred(As)), X) :- !,
 mod_text(not(M), X) :- !, mod_text(M, X0), atom_concat('not ', X0, X).
 mod_text(rel(V, nps([T|_])), X) :- memberchk(V, [support, contain]), !,
     np_text(T, TT), format(atom(X), "which ~ws ~w", [V, TT]).
-mod_text(rel(P, nps([T|_])), X) :- !, np_text(T, TT), format(atom(X), "~w ~w", [P, TT]).
+mod_text(rel(P, nps([T|_])), X) :- !,
+    np_text(T, TT), ( relation_text(P, PT) -> true ; PT = P ), format(atom(X), "~w ~w", [PT, TT]).
 mod_text(rel(P, loc(L)), X) :- !, list_text(L, LT), format(atom(X), "~w ~w", [P, LT]).
 mod_text(relpred(As), X) :- !,
     findall(V, ( member(K-V, As), memberchk(K, [colour, size, shape]) ), Vs),
@@ -1964,6 +1981,9 @@ pred_holds(W, D, pp(P, nps([T|_])), N) :- !,
     ;   np_prop(T, det(a)), np_is_part(T), \+ np_prop(T, cmp(_))
     ->  np_candidates(W, T, 0, Bs),       % "a pyramid": any of them
         member(B1, Bs), rel_holds(W, P, N, B1), !
+    ;   quantified(T, all), np_is_part(T), \+ np_prop(T, pron(_)), relation_word(P)
+    ->  np_candidates(W, T, 0, Bs0), exclude(==(N), Bs0, Bs),     % "bigger than every cube"
+        Bs = [_|_], forall(member(B1, Bs), rel_holds(W, P, N, B1))
     ;   denote(W, D, T, Ref),
         (   Ref = one(B) -> Bs = [B]
         ;   Ref = set(Bs) -> true
