@@ -1645,7 +1645,7 @@ build_goals(W, S, stack(Specs), Out) :- !,
     maplist([P, (Py-A)-P]>>( world_object_box(W, P, box(X0,X1,Y0,Y1,_,_)), A is -(X1-X0)*(Y1-Y0),
                              ( attr_value(W, P, shape, pyramid) -> Py = 1 ; Py = 0 ) ), Chosen, Ks),
     keysort(Ks, Sorted), pairs_values(Sorted, [Bottom|Up]),
-    (   memberchk(Bottom, Free) -> stack_goals(W, Bottom, Up, Gs)
+    (   part_support(W, Bottom, on_table) -> stack_goals(W, Bottom, Up, Gs)   % its top cleared
     ;   place_spot(W, on, Bottom, table, spot_reachable, L)
     ->  stack_goals_at(Bottom, Up, L, Gs)
     ;   refuse('I can find no free place on the table for a ~w.', [S])
@@ -1978,6 +1978,8 @@ pred_holds(W, _, pp(_, loc(L)), N) :- !, at_point(W, N, L).
 pred_holds(W, D, pp(P, nps([T|_])), N) :- !,
     (   np_kind(T, table) -> P == on, on_table(W, N)
     ;   memberchk_kind(T, [gripper, arm]) -> world_held(W, N)
+    ;   np_prop(T, pron(supporter))
+    ->  mod_holds(W, rel(P, nps([T])), N, 0)
     ;   np_prop(T, det(a)), np_is_part(T), \+ np_prop(T, cmp(_))
     ->  np_candidates(W, T, 0, Bs),       % "a pyramid": any of them
         member(B1, Bs), rel_holds(W, P, N, B1), !
