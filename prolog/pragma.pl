@@ -881,7 +881,8 @@ general_can(S, V, O, W, T) :-
         )
     ;   memberchk(V, [support, be_supported_by, be_put_on, be_stacked_on]), O = [ONP|_]
     ->  (   V == support -> Below = S, Above = ONP ; Below = ONP, Above = S ),
-        (   \+ np_is_part(Below) -> memberchk_kind(Below, [table]), T = 'Yes.'
+        (   \+ np_is_part(Below) -> ( memberchk_kind(Below, [table]) -> T = 'Yes.' ; T = 'I don''t know.' )
+        ;   \+ np_is_part(Above) -> T = 'I don''t know.'
         ;   np_candidates(W, Below, 0, Bs), np_candidates(W, Above, 0, As),
             (   Bs == [] -> np_description(Below, BT), format(atom(T), "I don't know: I see no ~w.", [BT])
             ;   As == [] -> np_description(Above, AT), format(atom(T), "I don't know: I see no ~w.", [AT])
