@@ -48,6 +48,46 @@ static unsigned hash_str(const char *t)
   return h;
 }
 
+/* The length of a multiword spelling's first word ("on" of "on_top_of"). */
+static size_t first_word_len(const char *s)
+{
+  const char *u = strchr(s + 1, '_');
+  return u ? (size_t)(u - s) : strlen(s);
+}
+
+static unsigned hash_n(const char *t, size_t n)
+{
+  unsigned h = 2166136261u;
+  for (size_t i = 0; i < n; i++) h = (h ^ (unsigned char)t[i]) * 16777619u;
+  return h;
+}
+
+/* The slot of the first word w (n bytes): holding it, or free. */
+static int mw_slot(const rvg_lexicon *x, const char *w, size_t n)
+{
+  unsigned k = hash_n(w, n) & (unsigned)(x->mwsize - 1);
+  while (x->mwhash[k] >= 0) {
+    const char *s = x->e[x->mwhash[k]].spelling;
+    if (first_word_len(s) == n && strncmp(s, w, n) == 0) break;
+    k = (k + 1) & (unsigned)(x->mwsize - 1);
+  }
+  return (int)k;
+}
+
+static int mw_note(rvg_lexicon *x, const char *spelling, int entry, int words)
+{
+  int k = mw_slot(x, spelling, first_word_len(spelling));
+  if (x->mwhash[k] < 0 || x->mwlen[k] < words) { x->mwhash[k] = entry; x->mwlen[k] = words; }
+  return 0;
+}
+
+int rvg_lex_multi_words(const rvg_lexicon *x, const char *word)
+{
+  if (!x->mwhash || !word[0]) return 0;
+  int k = mw_slot(x, word, strlen(word));
+  return x->mwhash[k] >= 0 ? x->mwlen[k] : 0;
+}
+
 int rvg_lex_rehash(rvg_lexicon *x)
 {
   int size = 64;
@@ -60,6 +100,12 @@ int rvg_lex_rehash(rvg_lexicon *x)
   x->hsize = size;
   x->maxwords = 1;
   memset(x->ncls, 0, sizeof x->ncls);
+  free(x->mwhash); free(x->mwlen);
+  x->mwsize = size;
+  x->mwhash = malloc(sizeof(int) * (size_t)size);
+  x->mwlen = malloc(sizeof(int) * (size_t)size);
+  if (!x->mwhash || !x->mwlen) return -1;
+  for (int i = 0; i < size; i++) x->mwhash[i] = -1;
   for (int i = 0; i < x->n; i++) {
     rvg_entry *e = &x->e[i];
     e->next = -1;
@@ -71,6 +117,7 @@ int rvg_lex_rehash(rvg_lexicon *x)
     int words = 1;
     for (const char *c = e->spelling; *c; c++) if (*c == '_' && c != e->spelling && c[1]) words++;
     if (words > x->maxwords) x->maxwords = words;
+    if (words > 1 && mw_note(x, e->spelling, i, words) < 0) return -1;
     unsigned k = hash_str(e->spelling) & (unsigned)(size - 1);
     while (h[k] >= 0 && strcmp(x->e[h[k]].spelling, e->spelling) != 0)
       k = (k + 1) & (unsigned)(size - 1);
@@ -340,6 +387,7 @@ void rvg_lex_free(rvg_lexicon *x)
     free(e->attr); free(e->lead);
   }
   free(x->e);
+  free(x->mwhash); free(x->mwlen);
   free(x->head); free(x->mlead); free(x->elead); free(x->tail);
   for (int i = 0; i < x->nsem; i++) free(x->sem[i]);
   free(x->sem);

@@ -59,6 +59,11 @@ typedef struct rvg_lexicon {
   int ncls[RVG_NCLASS];              /* how many (file order, at most 16) */
   int extended;                      /* uses any extension: robot tokenizer */
   int maxwords;                      /* longest multiword spelling */
+  int *mwhash;                       /* open addressing on a multiword's first
+                                        word: the entry of the longest spelling
+                                        that starts with it, or -1 */
+  int *mwlen;                        /* that spelling's words, per slot */
+  int mwsize;                        /* slots (power of two) */
   char *head;                        /* comments before the first line */
   char *mlead;                       /* comments before macros_cat */
   char *elead;                       /* comments before entries */
@@ -86,6 +91,10 @@ typedef struct rvg_lookup {
 /* Look up a word (lower-case); classes are tried after spellings and
 ** morphology.  Returns the number of entries found. */
 int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out);
+/* The most words a multiword spelling starting with `word` has (0: no
+** multiword spelling starts with it), so the tokenizer tries only joins
+** that can match. */
+int rvg_lex_multi_words(const rvg_lexicon *x, const char *word);
 /* Up to max known spellings closest to an unknown word (edit distance at
 ** most 2, nearest first; multiword spellings with spaces), into out;
 ** returns how many. */

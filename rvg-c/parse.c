@@ -227,7 +227,7 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
     m = 0;
     for (int i = 0; i < s->n; i++) {
       int joined = 0;
-      for (int k = x->maxwords; k >= 2 && !joined; k--) {
+      for (int k = rvg_lex_multi_words(x, words[i]); k >= 2 && !joined; k--) {
         if (i + k > s->n) continue;
         char tmp[256];
         size_t t = 0;
