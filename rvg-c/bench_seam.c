@@ -507,11 +507,11 @@ int main(int argc, char **argv)
   client t = { .name = "planner toplevel", .done = "true.", .bad = "false.", .in = -1 };
   client g = { .name = "rvg ?-", .done = "yes", .bad = "no", .in = -1 };
   char *eargv[] = { rvg, "--port", NULL, NULL };
-  char *gargv[] = { rvg, "--port", NULL, NULL };
+  char *gargv[] = { rvg, "--prolog", "--port", NULL, NULL };   /* ?- lines need --prolog */
   char *targv[] = { (char *)swipl, planner, NULL };
   client_start(&e, "rvg", root, tmsim, eargv, 2);
   client_start(&t, "top", root, tmsim, targv, -1);
-  client_start(&g, "goal", root, tmsim, gargv, 2);
+  client_start(&g, "goal", root, tmsim, gargv, 3);
   /* rvg connects at start ("Connected to the TeachMover on ..."); the
   ** toplevel is told to */
   char connect[PATH_MAX + 64];
