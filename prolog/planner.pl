@@ -665,12 +665,7 @@ simple_problem_at([X,Y,Z]) :-
 %   Moved's footprint touches no other object and the arm can reach.
 free_spot(O, [X0,Y0|_], Spot) :-
     cw(W), world_object(W, O, _, Ori, Feat),
-    (   between(0, 48, K), Rad is K*0.25,
-        ( K =:= 0 -> NA = 1 ; NA is max(8, 4*K) ),
-        between(1, NA, I),
-        A is 2*pi*I/NA,
-        X1 is round((X0 + Rad*cos(A))*100)/100,
-        Y1 is round((Y0 + Rad*sin(A))*100)/100,
+    (   ring_point([X0,Y0], [X1,Y1]),
         box_at(Feat, Ori, [X1,Y1,0], Box),
         \+ ( world_object_box(W, N, B), N \== O, footprints_overlap(Box, B) ),
         \+ ( reserved_box(R), footprints_overlap(Box, R) ),

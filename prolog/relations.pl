@@ -152,13 +152,8 @@ superlative(W, M, Dir, Ns, Best) :-
 %   spot within 12 in will do.
 place_spot(W, Rel, Moved, Ref, Reach, Spot) :-
     world_object(W, Moved, _, Ori, Feat),
-    ideal_spot(W, Rel, Moved, Ref, Feat, Ori, [X0,Y0]),
-    between(0, 48, K), Rad is K*0.25,
-    ( K =:= 0 -> NA = 1 ; NA is max(8, 4*K) ),
-    between(1, NA, I),
-    A is 2*pi*I/NA,
-    X is round((X0 + Rad*cos(A))*100)/100,
-    Y is round((Y0 + Rad*sin(A))*100)/100,
+    ideal_spot(W, Rel, Moved, Ref, Feat, Ori, Ideal),
+    ring_point(Ideal, [X,Y]),
     box_at(Feat, Ori, [X,Y,0], Box),
     \+ ( world_object_box(W, N, B), N \== Moved, footprints_overlap(Box, B) ),
     spot_relation_holds(W, Rel, Moved, Ref, [X,Y,0]),

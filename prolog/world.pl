@@ -51,6 +51,7 @@
             world_max_top/3,              % +W, +Exclude, -Top
             world_melt/4,                 % +W0, +Part, +Into, -W
             nearby_spot/4,                % +W, +Cleared, +Moved, -Spot
+            ring_point/2,                 % +[X0,Y0|_], -[X,Y]
             same_number/2,                % +A, +B
             same_point/2,                 % +P1, +P2
             finite_number/1,              % @Term
@@ -375,6 +376,20 @@ grow([L1,W1,H1], obj(N, Loc, Ori, [L0,W0,H0], A), obj(N, Loc, Ori, [L,Wd,H], A))
    overlaps part3 by 0.25 in; safePlacement(yes) moves such spots to a
    free one (planner.pl).
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+%!  ring_point(+Centre, -XY) is nondet.
+%
+%   Points around Centre [X0,Y0|_] on rings of 0.25 in out to 12 in,
+%   nearest first (Centre itself, then 8 points on the first ring, 4K on
+%   ring K), rounded to 0.01 in: the order in which the planner and
+%   Pragma try spots for a part.
+ring_point([X0,Y0|_], [X,Y]) :-
+    between(0, 48, K), Rad is K*0.25,
+    ( K =:= 0 -> NA = 1 ; NA is max(8, 4*K) ),
+    between(1, NA, I),
+    A is 2*pi*I/NA,
+    X is round((X0 + Rad*cos(A))*100)/100,
+    Y is round((Y0 + Rad*sin(A))*100)/100.
 
 %!  nearby_spot(+W, +Cleared, +Moved, -Spot) is det.
 nearby_spot(W, Cleared, Moved, [X,Y,0]) :-
