@@ -34,25 +34,17 @@
 
 :- initialization(main, main).
 
-:- dynamic failed/1, passed/0.
-
-:- meta_predicate check(+, 0).
-check(Name, Goal) :-
-    (   catch(Goal, E, ( print_message(error, E), fail ))
-    ->  assertz(passed)
-    ;   assertz(failed(Name)), format("web checks FAILED: ~w~n", [Name])
-    ).
+:- use_module(tally).
 
 main :-
+    tally_prefix('web checks'),
     current_prolog_flag(argv, [URL]),
     sub_atom(URL, B, _, A, '/?token='), !,
     sub_atom(URL, 0, B, _, Base), sub_atom(URL, _, A, 0, Tok),
     refusals(Base, Tok),
     world_checks(Base, Tok, before),
     events_checks(Base, Tok),
-    aggregate_all(count, passed, NP), aggregate_all(count, failed(_), NF),
-    format("web checks: ~d passed, ~d failed~n", [NP, NF]),
-    ( NF =:= 0 -> halt(0) ; halt(1) ).
+    tally_halt.
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 

@@ -36,15 +36,10 @@
 
 :- initialization(main, main).
 
-:- dynamic failed/1, passed/0.
-:- meta_predicate check(+, 0).
-check(Name, Goal) :-
-    (   catch(Goal, E, ( print_message(error, E), fail ))
-    ->  assertz(passed)
-    ;   assertz(failed(Name)), format("slow FAILED: ~w~n", [Name])
-    ).
+:- use_module(tally).
 
 main :-
+    tally_prefix('slow'),
     web_start([port(0), queue_size(8), quiet(true), token(slowtest0123456789)]),
     web_url(URL),
     sub_atom(URL, B, _, _, '/?token='), !, sub_atom(URL, 0, B, _, Base),
@@ -59,9 +54,7 @@ main :-
     say_checks(Base),
     web_stop,
     check('web_stop stops the server', \+ web_url(_)),
-    aggregate_all(count, passed, NP), aggregate_all(count, failed(_), NF),
-    format("slow: ~d passed, ~d failed~n", [NP, NF]),
-    ( NF =:= 0 -> halt(0) ; halt(1) ).
+    tally_halt.
 
 moves(N, T) :-
     autoAnswer(yes),
