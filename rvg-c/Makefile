@@ -91,7 +91,8 @@ bench_rvg: bench.o $(CORE:.c=.o)
 
 # Both strategies on the robot corpus and the peer sentences, then the
 # same robot corpus (the same tokens) through an equivalent SWI-Prolog
-# DCG, and the ratio of their ns/word.
+# DCG, and the ratio of their ns/word on the sentences the DCG accepts
+# (the "same" lines: rvg timed again on exactly those).
 # The second grammar is the peer's when its data is there, else our own
 # conformance grammar (a fresh clone has no peer data).
 BENCH_2ND := $(if $(wildcard $(PEER)/expected.tsv),$(PEER)/bregs.syn $(PEER)/bregs.lex $(PEER)/expected.tsv,\
@@ -99,13 +100,16 @@ BENCH_2ND := $(if $(wildcard $(PEER)/expected.tsv),$(PEER)/bregs.syn $(PEER)/bre
 bench: bench_rvg
 	@./bench_rvg ../lexicon/robot.syn ../lexicon/robot.lex ../tests/rvg/corpus.tsv \
 	  $(BENCH_2ND) -t bench-tokens.txt > bench.out
-	@swipl -q -g main -t halt ../tests/rvg/dcg_bench.pl bench-tokens.txt >> bench.out
+	@swipl -q -g main -t halt ../tests/rvg/dcg_bench.pl bench-tokens.txt bench-dcgset.txt >> bench.out
+	@grep -v '^#' ../tests/rvg/corpus.tsv | grep -v '^$$' | \
+	  awk 'NR == FNR { keep[$$1] = 1; next } keep[FNR]' bench-dcgset.txt - > bench-dcgset.tsv
+	@./bench_rvg ../lexicon/robot.syn ../lexicon/robot.lex bench-dcgset.tsv | \
+	  sed -n 's/^robot  /same   /p' >> bench.out
 	@cat bench.out
-	@awk '/^robot/ { ns[$$2] = $$(NF-6) } /^dcg/ { d = $$(NF) } \
+	@awk '/^same/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") ns[$$2] = $$(i-1) } \
 	  /^dcg/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") d = $$(i-1) } \
-	  /^robot/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") ns[$$2] = $$(i-1) } \
-	  END { printf "ratio  DCG ns/word / RVG ns/word: backtrack %.1fx, queue %.1fx\n", d/ns["backtrack"], d/ns["queue"] }' bench.out
-	@rm -f bench.out bench-tokens.txt
+	  END { printf "ratio  DCG ns/word / RVG ns/word on the sentences both accept: backtrack %.1fx, queue %.1fx\n", d/ns["backtrack"], d/ns["queue"] }' bench.out
+	@rm -f bench.out bench-tokens.txt bench-dcgset.txt bench-dcgset.tsv
 	@$(MAKE) -s --no-print-directory -C ../calc tmsim && $(MAKE) -s --no-print-directory all bench_seam && ./bench_seam ..
 	@sh ../tests/rvg/bench_memory.sh ./rvg
 

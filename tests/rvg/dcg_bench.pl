@@ -11,26 +11,42 @@
     its tokens is timed with the parse (bench_rvg times its tokenizer too),
     so that the comparison is against the DCG a Prolog user would write.
 
-    usage: swipl -q -g main -t halt dcg_bench.pl TOKENS
+    usage: swipl -q -g main -t halt dcg_bench.pl TOKENS [ACCEPTED]
+
+    The DCG mirrors the robot grammar as it stood when it was written; the
+    grammar has grown since (statements, places, quantities, the past), so
+    the DCG rejects part of today's corpus.  Timing a fast rejection
+    against a full RVG parse would flatter neither side, so only the
+    sentences the DCG accepts are timed, and with ACCEPTED their numbers
+    (1-based, in TOKENS order) are written there, one per line, so that
+    `make bench` times rvg on exactly those sentences for the ratio.
 */
 :- use_module(library(readutil)).
 :- use_module(library(lists)).
 
 main :-
-    current_prolog_flag(argv, [File|_]),
+    current_prolog_flag(argv, [File|Rest]),
     read_file_to_string(File, S, []),
     split_string(S, "\n", "", Lines0),
-    exclude(==(""), Lines0, Lines),
-    maplist(line_tokens, Lines, Sents),
-    aggregate_all(count, (member(T, Sents), phrase(sentence, T)), Ok),
-    length(Sents, N),
+    exclude(==(""), Lines0, AllLines),
+    maplist(line_tokens, AllLines, AllSents),
+    length(AllSents, N),
+    findall(I-L-T, ( nth1(I, AllLines, L), nth1(I, AllSents, T), phrase(sentence, T) ), Acc),
+    length(Acc, Ok),
+    findall(L, member(_-L-_, Acc), Lines),
+    findall(T, member(_-_-T, Acc), Sents),
+    (   Rest = [Out|_]
+    ->  setup_call_cleanup(open(Out, write, O),
+                           forall(member(I-_-_, Acc), format(O, "~d~n", [I])), close(O))
+    ;   true
+    ),
     foldl([T,A0,A]>>(length(T,L), A is A0+L), Sents, 0, Words),
     get_time(T0),
     bench_loop(Lines, T0, 0, Rounds, T1),
     Secs is T1 - T0,
     WPS is Words*Rounds/Secs,
     NS is Secs*1e9/(Words*Rounds),
-    format("dcg    swipl     ~d sentences (~d parse) ~0f words/s ~0f ns/word~n", [N, Ok, WPS, NS]).
+    format("dcg    swipl     ~d sentences (~d parse, those timed) ~0f words/s ~0f ns/word~n", [N, Ok, WPS, NS]).
 
 %   Each round splits every line into its tokens and parses them: the
 %   tokenizing is timed here as it is on the RVG side.
