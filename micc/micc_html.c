@@ -63,15 +63,20 @@ static void json_num(micc_buf *b, double x)
   micc_buf_adds(b, t);
 }
 
-static void json_pt(micc_buf *b, const double p[3])
+/* [v0,v1,...] of n numbers */
+static void json_nums(micc_buf *b, const double *v, int n)
 {
   micc_buf_addc(b, '[');
-  json_num(b, p[0]);
-  micc_buf_addc(b, ',');
-  json_num(b, p[1]);
-  micc_buf_addc(b, ',');
-  json_num(b, p[2]);
+  for (int i = 0; i < n; i++) {
+    if (i) micc_buf_addc(b, ',');
+    json_num(b, v[i]);
+  }
   micc_buf_addc(b, ']');
+}
+
+static void json_pt(micc_buf *b, const double p[3])
+{
+  json_nums(b, p, 3);
 }
 
 /* A links object as docs/web.md gives it. */
@@ -190,19 +195,13 @@ static void json_data(micc_buf *b, const micc_html_in *in, int *row_of, int nlin
     for (ln = s->line, k = 0; ln <= s->end_line && ln <= nlines; ln++)
       if (row_of[ln] >= 0)
         micc_buf_printf(b, "%s%d", k++ ? "," : "", row_of[ln]);
-    micc_buf_adds(b, "],\"pose\":[");
-    json_num(b, s->pose.x);
-    micc_buf_addc(b, ',');
-    json_num(b, s->pose.y);
-    micc_buf_addc(b, ',');
-    json_num(b, s->pose.z);
-    micc_buf_addc(b, ',');
-    json_num(b, s->pose.pitch);
-    micc_buf_addc(b, ',');
-    json_num(b, s->pose.roll);
-    micc_buf_addc(b, ',');
-    json_num(b, s->pose.grip);
-    micc_buf_printf(b, "],\"speed\":%d,", s->speed);
+    {
+      const double pose[6] = { s->pose.x, s->pose.y, s->pose.z,
+                               s->pose.pitch, s->pose.roll, s->pose.grip };
+      micc_buf_adds(b, "],\"pose\":");
+      json_nums(b, pose, 6);
+    }
+    micc_buf_printf(b, ",\"speed\":%d,", s->speed);
     if (why != NULL || st != TM_OK) {
       nrej++;
       micc_buf_adds(b, "\"ok\":false,\"words\":null,\"reason\":");
