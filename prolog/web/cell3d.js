@@ -308,33 +308,20 @@
     ** left; side: from the robot's right, x to the right and z up;
     ** front: facing the robot, its left on the right; orbit: a
     ** perspective three-quarter view that the mouse turns and zooms. */
+    var VIEWS = {   /* up (three's axes), target, eye (planner frame), fit */
+      top:   { up: [1, 0, 0], target: [7, 0, 0], eye: [7, 0, 100],  fit: [13, 11.5] },
+      side:  { up: [0, 1, 0], target: [7, 0, 7], eye: [7, -100, 7], fit: [12.5, 9] },
+      front: { up: [0, 1, 0], target: [7, 0, 7], eye: [100, 0, 7],  fit: [13, 9] },
+      orbit: { up: [0, 1, 0], target: [6, 0, 4], eye: [27, -21, 19] }
+    };
     function view(name) {
-      var target = toThree([6, 0, 4]);
-      if (name === 'top') {
-        camera = ortho;
-        ortho.up.set(1, 0, 0);
-        target = toThree([7, 0, 0]);
-        ortho.position.copy(toThree([7, 0, 100]));
-        fitOrtho(13, 11.5);
-      } else if (name === 'side') {
-        camera = ortho;
-        ortho.up.set(0, 1, 0);
-        target = toThree([7, 0, 7]);
-        ortho.position.copy(toThree([7, -100, 7]));
-        fitOrtho(12.5, 9);
-      } else if (name === 'front') {
-        camera = ortho;
-        ortho.up.set(0, 1, 0);
-        target = toThree([7, 0, 7]);
-        ortho.position.copy(toThree([100, 0, 7]));
-        fitOrtho(13, 9);
-      } else if (name === 'orbit') {
-        camera = persp;
-        persp.up.set(0, 1, 0);
-        persp.position.copy(toThree([27, -21, 19]));
-      } else {
-        throw new Error('RVGCell.view: "' + name + '" is not top, side, front or orbit');
-      }
+      var v = Object.prototype.hasOwnProperty.call(VIEWS, name) ? VIEWS[name] : null;
+      if (!v) throw new Error('RVGCell.view: "' + name + '" is not top, side, front or orbit');
+      var target = toThree(v.target);
+      camera = v.fit ? ortho : persp;
+      camera.up.set(v.up[0], v.up[1], v.up[2]);
+      camera.position.copy(toThree(v.eye));
+      if (v.fit) fitOrtho(v.fit[0], v.fit[1]);
       mode = name;
       camera.lookAt(target);
       newControls(name === 'orbit');
