@@ -71,6 +71,8 @@
             last_failure/1,               % -Reason
             reach_problem/2,              % +[X,Y,Z], -Why
             motionCommand/3,              % the assembly flag (thesis name)
+            picture_target/3,             % +File, -Target, -Problem
+            replace_file_text/3,          % +File, +Text, -Why
             current_world/1,              % -World (world.pl term)
             set_world/1                   % +World
           ]).
@@ -1174,9 +1176,20 @@ picture_problem(File, Why) :-
     ->  format(atom(Why), "permission denied in ~w", [Dir])
     ).
 
-%   Text into File, whole or not at all: a temporary file in the same
-%   directory, then rename/2 over File.
+%   Text into File, whole or not at all (replace_file_text/3); the task
+%   fails with the reason.
 write_replacing(File, Text) :-
+    replace_file_text(File, Text, Why),
+    (   Why == none -> true
+    ;   fail_task("cannot write the picture to ~w: ~w", [File, Why])
+    ).
+
+%!  replace_file_text(+File, +Text, -Why) is det.
+%
+%   Writes Text (UTF-8) to a temporary file in File's directory, then
+%   renames it over File; Why is none, or why not (the temporary file
+%   removed).  The caller checked File first (picture_target/3).
+replace_file_text(File, Text, Why) :-
     current_prolog_flag(pid, Pid),
     format(atom(Tmp), "~w.~w.tmp", [File, Pid]),
     catch(setup_call_cleanup(open(Tmp, write, S, [encoding(utf8)]),
@@ -1188,10 +1201,9 @@ write_replacing(File, Text) :-
     ;   E2 = E
     ),
     (   var(E2)
-    ->  true
+    ->  Why = none
     ;   catch(delete_file(Tmp), _, true),
-        message_to_text_(E2, M),
-        fail_task("cannot write the picture to ~w: ~w", [File, M])
+        message_to_text_(E2, Why)
     ).
 
 message_to_text_(E, T) :-

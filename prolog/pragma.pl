@@ -1756,13 +1756,7 @@ save_words(F, Why) :-
             ( format("% The words rvg learned (\"save the words\"); read as data, never run.~n"),
               forall(word_def_(N, D), format("~q.~n", [word(N, D)])),
               forall(alias_(O, N), format("~q.~n", [name(O, N)])) )),
-        current_prolog_flag(pid, Pid),
-        format(atom(Tmp), "~w.~w.tmp", [F, Pid]),
-        catch(( setup_call_cleanup(open(Tmp, write, S, [encoding(utf8)]), write(S, Text), close(S)),
-                rename_file(Tmp, F) ), E, true),
-        (   var(E) -> Why = none
-        ;   catch(delete_file(Tmp), _, true), message_to_text(E, Why)
-        )
+        planner:replace_file_text(F, Text, Why)
     ;   Problem = file(Why) -> true
     ;   Why = 'the words file has no usable name'
     ).
