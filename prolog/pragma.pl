@@ -1517,9 +1517,9 @@ statement([SNP], [np(Ws)|Rest], _, _, Out, kind(S)) :-
     ->  Def = like(DNP)
     ;   refuse('I can learn a word for a kind of part ("a widget is a red cube") or for a stack of parts ("a tower is a stack of three parts").')
     ),
-    format(atom(T), "I understand: a ~w is ~w.", [S, '~w']),
-    def_text(Def, DT), format(atom(T1), T, [DT]),
-    Out = seq([goals([define_word(S, Def)]), answer(T1)]).
+    def_text(Def, DT),
+    format(atom(T), "I understand: a ~w is ~w.", [S, DT]),
+    Out = seq([goals([define_word(S, Def)]), answer(T)]).
 statement(Subj, Items, W, D, answer(T), Focus) :-
     phrase(preds(Preds), Items), Preds = [_|_], !,
     answer_question(is, none, Subj, Preds, false, W, D, answer(T0), Focus),
@@ -1555,7 +1555,7 @@ stack_unit(NP, K-NP) :-
 
 def_text(like(NP), T) :- np_description(NP, D), format(atom(T), "a ~w", [D]).
 def_text(stack(Specs), T) :-
-    maplist([K-NP, X]>>( np_head_text(NP, H), format(atom(X), "~w", [H]), ignore(K = _) ), Specs, Xs),
+    maplist([_-NP, X]>>np_head_text(NP, X), Specs, Xs),
     names_text(Xs, ' and ', XT), format(atom(T), "a stack of ~w", [XT]).
 
 %   claim_answer(+NP, +Preds, +W, +D, -Text, -Focus)
