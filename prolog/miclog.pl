@@ -52,7 +52,7 @@
           ]).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
-:- use_module(library(readutil)).
+:- autoload(library(readutil), [read_file_to_codes/3, read_file_to_string/3]).  % lazy, off the start-up path
 :- use_module(render).
 
 :- dynamic

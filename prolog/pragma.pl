@@ -67,7 +67,7 @@
 :- use_module(library(lists)).
 :- use_module(library(occurs), [sub_term/2]).
 :- use_module(library(error)).
-:- use_module(library(readutil)).
+:- autoload(library(readutil), [read_line_to_string/2]).  % lazy: its 20 ms load is off the start-up path
 :- use_module(world).
 %   Numbers as the user typed them, every digit kept.
 :- use_module(render, [exact_num_text/2 as num_text, exact_list_text/2 as list_text]).

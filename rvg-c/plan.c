@@ -124,7 +124,15 @@ static int load(const char *dir, const char *file, char *err, int errsize)
   return rc == 1 ? 0 : -1;
 }
 
-/* Is dir/rvg.qlf (make's compiled planner and Pragma) newer than every
+/* Was a modified after b?  To the nanosecond: make builds rvg.qlf within
+** the second its sources were saved, and whole seconds called it stale. */
+static int later(const struct stat *a, const struct stat *b)
+{
+  return a->st_mtim.tv_sec != b->st_mtim.tv_sec ? a->st_mtim.tv_sec > b->st_mtim.tv_sec
+                                                 : a->st_mtim.tv_nsec > b->st_mtim.tv_nsec;
+}
+
+/* Is dir/rvg.qlf (make's compiled planner and Pragma) no older than every
 ** Prolog source in dir?  Then it is what the sources would give, and it
 ** loads in a third of the time. */
 static int qlf_fresh(const char *dir)
@@ -141,7 +149,7 @@ static int qlf_fresh(const char *dir)
     size_t n = strlen(e->d_name);
     if (n < 4 || strcmp(e->d_name + n - 3, ".pl")) continue;
     snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-    if (stat(path, &st) == 0 && st.st_mtime >= q.st_mtime) fresh = 0;
+    if (stat(path, &st) == 0 && later(&st, &q)) fresh = 0;
   }
   closedir(d);
   return fresh;
