@@ -23,8 +23,10 @@
     it (every event the memory hears gets the next number).  The world
     before and after a node is the world at those two events.  Worlds are
     stored compactly: the whole world when a request begins, then for each
-    event only what changed (the objects that moved, the arm, the
-    gripper), and a world is rebuilt on demand.
+    event the changes the current world (world_store.pl) reported since
+    the last one (an object moved, the arm, the gripper), and a world is
+    rebuilt on demand.  So recording costs the same per motion whatever
+    the number of parts.
 
     Nothing is recorded in rehearsal (motion_rehearse/1 silences every
     listener), so the memory holds what was really done.  A subtask that
@@ -71,12 +73,14 @@
 :- use_module(library(lists)).
 :- use_module(library(error)).
 :- use_module(motion).
+:- use_module(world_store).
 
 :- dynamic
     node_/6,            % node_(Id, Parent, Request, Kind, Start, End); Parent none for a request
     status_/3,          % status_(Id, Request, failed): only failed nodes are listed
     base_/3,            % base_(Request, Seq, World): the world when Request began
-    delta_/3,           % delta_(Request, Seq, d(Objs, Gone, Arm, Held)): what changed at Seq
+    delta_/3,           % delta_(Request, Seq, Changes): world_store's changes heard by Seq
+    pending_/1,         % a change of the current world since the last event
     request_order_/1,   % request_order_(Id), oldest first
     has_child_/1,       % has_child_(Id): an open node has a kept child
     limit_/1.           % the number of requests kept
@@ -90,10 +94,10 @@ memory_reset :-
     retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_,_)),
     retractall(base_(_,_,_)), retractall(delta_(_,_,_)),
     retractall(request_order_(_)), retractall(has_child_(_)),
+    retractall(pending_(_)),
     nb_setval(memory_open, []),
     flag(memory_seq, _, 0),
-    nb_setval(memory_count, 0),
-    nb_setval(memory_world, none).
+    nb_setval(memory_count, 0).
 
 %!  memory_limit(-N) is det.  How many requests are kept.
 memory_limit(N) :- ( limit_(N0) -> N = N0 ; N = 50 ).
@@ -143,16 +147,19 @@ record(E) :-
     event(E, S, Open1, Open),
     ( Open == Open0 -> true ; nb_setval(memory_open, Open) ).
 
-%   The world as it is when event S is heard, as a change from the last.
+%   The world as it is when event S is heard: the changes since the last.
 note_world(Open, S) :-
-    (   open_request(Open, R)
-    ->  planner:current_world(W),
-        state(memory_world, W0),
-        (   W == W0 -> true
-        ;   W0 == none -> nb_setval(memory_world, W)
-        ;   world_delta(W0, W, D), assertz(delta_(R, S, D)),
-            nb_setval(memory_world, W)
-        )
+    findall(C, retract(pending_(C)), Cs),
+    (   Cs \== [], open_request(Open, R) -> assertz(delta_(R, S, Cs)) ; true ).
+
+%!  memory_world_change(+Change) is det.
+%
+%   world_store.pl's listener: a change to the current world, kept for the
+%   next event while a request is open (not in a rehearsal, whose world is
+%   put back).
+memory_world_change(C) :-
+    (   motion_rehearsing -> true
+    ;   nb_current(memory_open, [_|_]) -> assertz(pending_(C))
     ;   true
     ).
 
@@ -193,9 +200,9 @@ not_a_request(connected(_)).
 
 begin_request(R, S) :-
     next_id(R),
-    planner:current_world(W),
+    world_store_world(W),
+    retractall(pending_(_)),
     assertz(base_(R, S, W)),
-    nb_setval(memory_world, W),
     assertz(request_order_(R)),
     state(memory_count, C0), C is C0 + 1, nb_setval(memory_count, C),
     trim.
@@ -229,8 +236,7 @@ close_node(open(Id, Kind, S0, _), Below, S, St) :-
     ;   Kind = request(_, _, _)
     ->  drop_request(Id)
     ;   true
-    ),
-    (   Kind = request(_, _, _) -> nb_setval(memory_world, none) ; true ).
+    ).
 
 %   Requests and tasks are kept; a subtask only when something is under it.
 keep_node(K, Id) :-
@@ -261,39 +267,34 @@ drop_request(R) :-
    Worlds: a request's first world and the changes after it
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
-%   d(Objs, Gone, Arm, Held): the objects that are new or changed, the
-%   names of those that left the world, the arm and the gripper.
-world_delta(w(Os0, _, _), w(Os, A, H), d(Ch, Gone, A, H)) :-
-    exclude([O]>>memberchk_eq(O, Os0), Os, Ch0),
-    maplist(compact_change(Os0), Ch0, Ch),
-    findall(N, ( member(obj(N,_,_,_,_), Os0), \+ memberchk(obj(N,_,_,_,_), Os) ), Gone).
-
-memberchk_eq(X, [Y|Ys]) :- ( X == Y -> true ; memberchk_eq(X, Ys) ).
-
-%   An object that only moved (or turned) is kept as at(Name, Loc, Ori).
-compact_change(Os0, obj(N,L,O,F,As), C) :-
-    (   memberchk(obj(N,_,_,F0,As0), Os0), F0 == F, As0 == As
-    ->  C = at(N, L, O)
-    ;   C = obj(N,L,O,F,As)
+%   A change (world_store.pl's words) applied to a world term.
+apply_change(at(N,L,O), w(Os0, A, H), w(Os, A, H)) :- !,
+    (   append(B, [obj(N,_,_,F,As)|Rest], Os0)
+    ->  append(B, [obj(N,L,O,F,As)|Rest], Os)
+    ;   Os = Os0
     ).
-
-apply_delta(d(Ch, Gone, A, H), w(Os0, _, _), w(Os, A, H)) :-
-    exclude([obj(N,_,_,_,_)]>>memberchk(N, Gone), Os0, Os1),
-    foldl(put_obj, Ch, Os1, Os).
-
-put_obj(at(N,L,O), Os0, Os) :- !,
-    append(B, [obj(N,_,_,F,As)|A], Os0), !,
-    append(B, [obj(N,L,O,F,As)|A], Os).
-put_obj(obj(N,L,O,F,As), Os0, Os) :-
-    (   append(B, [obj(N,_,_,_,_)|A], Os0)
-    ->  append(B, [obj(N,L,O,F,As)|A], Os)
+apply_change(obj(N,L,O,F,As), w(Os0, A, H), w(Os, A, H)) :- !,
+    (   append(B, [obj(N,_,_,_,_)|Rest], Os0)
+    ->  append(B, [obj(N,L,O,F,As)|Rest], Os)
     ;   append(Os0, [obj(N,L,O,F,As)], Os)
     ).
+apply_change(gone(N), w(Os0, A, H), w(Os, A, H)) :- !,
+    (   selectchk(obj(N,_,_,_,_), Os0, Os1) -> Os = Os1 ; Os = Os0 ).
+apply_change(renamed(N0, N), w(Os0, A, H), w(Os, A, H)) :- !,
+    (   append(B, [obj(N0,L,O,F,As)|Rest], Os0)
+    ->  append(B, [obj(N,L,O,F,As)|Rest], Os)
+    ;   Os = Os0
+    ).
+apply_change(arm(A), w(Os, _, H), w(Os, A, H)) :- !.
+apply_change(held(H), w(Os, A, _), w(Os, A, H)) :- !.
+apply_change(world(W), _, W).
+
+apply_changes(Cs, W0, W) :- foldl(apply_change, Cs, W0, W).
 
 world_at(R, S, W) :-
     base_(R, _, W0),
-    findall(D, ( delta_(R, S1, D), S1 =< S ), Ds),
-    foldl(apply_delta, Ds, W0, W).
+    findall(Cs, ( delta_(R, S1, Cs), S1 =< S ), Css),
+    foldl(apply_changes, Css, W0, W).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Queries
@@ -384,3 +385,4 @@ memory_stats([requests(R), nodes(N), deltas(D), limit(L)]) :-
 
 :- initialization(memory_reset).
 :- motion_add_listener(memory, memory:memory_listener).
+:- world_store_listen(memory:memory_world_change).

@@ -24,8 +24,11 @@
 
     Every motion goes through motion.pl (one interface, with the actuator
     and the listeners); the rule base makes no I/O decision itself.  The
-    current world is one term (world.pl) replaced after every motion, so a
-    task that fails midway leaves the world as the arm really left it.
+    current world (world_store.pl) changes after every motion, so a task
+    that fails midway leaves the world as the arm really left it.  A motion
+    changes only the arm and the held part there, and a question about one
+    place is asked of the local world around it (world_store_near/3): the
+    cost of a motion does not grow with the number of parts.
 */
 
 :- module(planner,
@@ -80,6 +83,7 @@
 :- use_module(library(lists)).
 :- use_module(library(error)).
 :- use_module(world).
+:- use_module(world_store).
 :- use_module(motion).
 :- use_module(console).
 :- use_module(miclog).
@@ -89,7 +93,6 @@
 :- use_module(svg).
 
 :- dynamic
-    current_world_/1,       % the world term
     setting/2,              % speed, auto_answer, safe_placement, connected, port
     motionCommand/3,        % motionCommand(assemble, First, Second)
     in_task/0,              % a user task is running (outermost call only reports)
@@ -125,38 +128,54 @@ set_setting(K, V) :-
    The current world.
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
-%!  current_world(-W) is det.
-current_world(W) :-
-    (   current_world_(W0) -> W = W0 ; world_initial(W), set_world(W) ).
+%!  current_world(-W) is det.  The whole world, as one world.pl term.
+current_world(W) :- world_store_world(W).
 
 %!  set_world(+W) is det.
-set_world(W) :-
-    retractall(current_world_(_)), assertz(current_world_(W)).
+set_world(W) :- world_store_set(W).
 
 cw(W) :- current_world(W).
 
-held(H) :- cw(W), world_held(W, H).
+held(H) :- world_store_held(H).
 
 %   Named objects are unique, so with the name given these are det.
 loc(O, L, Ori) :-
-    cw(W),
-    (   atom(O) -> once(world_object(W, O, L0, Ori0, _)), L = L0, Ori = Ori0
-    ;   world_object(W, O, L, Ori, _)
+    (   atom(O) -> world_store_object(O, L0, Ori0, _, _), L = L0, Ori = Ori0
+    ;   cw(W), world_object(W, O, L, Ori, _)
     ).
 feat(O, F) :-
-    cw(W),
-    (   atom(O) -> once(world_object(W, O, _, _, F0)), F = F0
-    ;   world_object(W, O, _, _, F)
+    (   atom(O) -> world_store_object(O, _, _, F0, _), F = F0
+    ;   cw(W), world_object(W, O, _, _, F)
     ).
 holding(H) :- held(H).
-arm(L, O) :- cw(W), world_arm(W, L, O).
+arm(L, O) :- world_store_arm(arm(L, O)).
 
 attr(O, K, V) :-
-    cw(W),
     (   atom(O), atom(K)
-    ->  once(world_object_attrs(W, O, As)), memberchk(K-V0, As), V = V0
-    ;   world_object_attrs(W, O, As), member(K-V, As)
+    ->  world_store_object(O, _, _, _, As), memberchk(K-V0, As), V = V0
+    ;   cw(W), world_object_attrs(W, O, As), member(K-V, As)
     ).
+
+%   The local world for questions about Object: it, and every object whose
+%   footprint meets its own (what rests on it, what it rests on).
+near_object(O, W) :-
+    (   world_store_object(O, L, Ori, F, _)
+    ->  box_at(F, Ori, L, Box), world_store_near([O], [Box], W)
+    ;   world_store_near([O], [], W)
+    ).
+
+%   The local world for Held (or nothing) coming down at Loc.
+near_landing(H, L, W) :-
+    (   H \== nothing, world_store_object(H, _, Ori, F, _)
+    ->  box_at(F, Ori, L, Box), world_store_near([H], [Box], W)
+    ;   world_store_near([], [L], W)
+    ).
+
+%   Object's box if it stood at Loc, and the local world around it there.
+near_box_at(O, L, Box, W) :-
+    world_store_object(O, _, Ori, F, _),
+    box_at(F, Ori, L, Box),
+    world_store_near([O], [Box], W).
 
 %!  set_attr(+Object, +Key, +Value) is semidet.
 %
@@ -167,12 +186,12 @@ attr(O, K, V) :-
 set_attr(O, K, V) :-
     user_task(set_attr(O,K,V),
               ( object_arg(O), attr_key_arg(K), attr_value_arg(V, V1),
-                cw(W0), world_update_object(W0, O, put_attr(K, V1), W), set_world(W) )).
+                world_store_update(O, put_attr(K, V1)) )).
 
 clear_attr(O, K) :-
     user_task(clear_attr(O,K),
               ( object_arg(O), attr_key_arg(K),
-                cw(W0), world_update_object(W0, O, del_attr(K), W), set_world(W) )).
+                world_store_update(O, del_attr(K)) )).
 
 attr_key_arg(K) :-
     (   atom(K), K \== '' -> true ; fail_task("~q is not an attribute name", [K]) ).
@@ -289,7 +308,7 @@ object_arg(O) :-
     ).
 
 must_exist(O) :-
-    (   cw(W), world_object(W, O, _, _, _) -> true
+    (   world_store_object(O, _, _, _, _) -> true
     ;   fail_task("there is no object ~w in the world", [O])
     ).
 
@@ -376,8 +395,7 @@ robot_loaded :-
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
 arm_point(p(X,Y,Z,P,R,G)) :-
-    cw(W),
-    (   world_arm(W, [X,Y,Z], [P,R,G]) -> true
+    (   world_store_arm(arm([X,Y,Z], [P,R,G])) -> true
     ;   fail_task("the arm's position is unknown after a fault on the serial line; re-synchronise with connected(yes)", [])
     ).
 
@@ -422,23 +440,21 @@ outcome(stopped(Actual, fault(_, Moved, Why)), _, From, p(X,Y,Z,_,_,_)) :-
 outcome(interrupted, _, p(FX,FY,FZ,_,_,_), p(X,Y,Z,_,_,_)) :-
     fail_task("stopped by Ctrl-C at ~w, before the move to ~w", [[FX,FY,FZ], [X,Y,Z]]).
 outcome(lost(fault(Kind, _, Why)), _, _, _) :- !,
-    cw(W0), world_set_arm_unknown(W0, W), set_world(W),
+    world_store_set_arm_unknown,
     (   Kind == restart                 % contact is fine, the registers were reset
     ->  fail_task("the arm's position is unknown: ~w; check where it is, then connected(yes)", [Why])
     ;   fail_task("lost contact with the arm: ~w; nothing moves until connected(yes)", [Why])
     ).
 outcome(lost(Why), _, _, _) :-
-    cw(W0), world_set_arm_unknown(W0, W), set_world(W),
+    world_store_set_arm_unknown,
     fail_task("lost contact with the arm (~w); its position is unknown until connected(yes)", [Why]).
 
 arrive(Kind, p(X,Y,Z,P,R,G)) :-
-    cw(W0),
-    world_set_arm(W0, [X,Y,Z], [P,R,G], W1),
-    (   Kind = rotate(D), world_held(W1, H), H \== nothing
-    ->  world_update_object(W1, H, roll_by(D), W)
-    ;   W = W1
-    ),
-    set_world(W).
+    world_store_set_arm([X,Y,Z], [P,R,G]),
+    (   Kind = rotate(D), world_store_held(H), H \== nothing
+    ->  world_store_update(H, roll_by(D))
+    ;   true
+    ).
 
 roll_by(D, obj(N,L,[P,R0,G],F,A), obj(N,L,[P,R,G],F,A)) :- R is R0 + D.
 
@@ -456,8 +472,8 @@ move_arm([X,Y,Z]) :-
 %   The height for travelling: 5 in (the thesis's depart), or 1 in above
 %   the highest top in the cell when a stack is taller than that.
 safe_z(S) :-
-    cw(W), world_held(W, H),
-    world_max_top(W, H, Top),
+    world_store_held(H),
+    world_store_max_top(H, Top),
     safe_height(S0), safe_margin(M),
     S is max(S0, Top + M).
 
@@ -501,7 +517,7 @@ open_if_empty :-
 
 drop_point(fetch, L, L).
 drop_point(auto, L, L1) :-
-    held(H), cw(W),
+    held(H), near_landing(H, L, W),
     world_landing(W, L, H, L0),
     (   H \== nothing, \+ spot_safe(H, L0)
     ->  free_spot(H, L, L1),
@@ -513,10 +529,10 @@ drop_point(place, L, L1) :-
     (   H \== nothing, motionCommand(assemble, H, _)
     ->  enforce_clear(L, H), L1 = L
     ;   H \== nothing, setting_value(safe_placement, yes)
-    ->  cw(W0), world_landing(W0, L, H, L0),
+    ->  near_landing(H, L, W0), world_landing(W0, L, H, L0),
         enforce_clear(L0, H),
-        cw(W), world_landing(W, L, H, L1)
-    ;   cw(W), world_landing(W, L, H, L1)
+        near_landing(H, L, W), world_landing(W, L, H, L1)
+    ;   near_landing(H, L, W), world_landing(W, L, H, L1)
     ).
 
 %!  offenders(+Loc, +Held, -Names) is det.
@@ -528,9 +544,7 @@ drop_point(place, L, L1) :-
 %   also those that would make Held rest on two objects, touch one from
 %   below, or rest on one with its centre off it.
 offenders(L, H, Os) :-
-    cw(W),
-    world_object(W, H, _, Ori, Feat),
-    box_at(Feat, Ori, L, Box),
+    near_box_at(H, L, Box, W),
     findall(O, world_point_occupant(W, L, H, O), Os0),
     world_column_offenders(W, Box, H, Os1),
     (   setting_value(safe_placement, yes)
@@ -559,7 +573,7 @@ clear_spot_(L, H, O) :-
     say("**** Collision Warning: ~w found at ~w ****", [O, L]),
     say("Clearing ~w.", [L]),
     correction("CORRECTION PREDICATE: Clear Space", []),
-    cw(W), world_object(W, H, _, Ori, Feat), box_at(Feat, Ori, L, Box),
+    world_store_object(H, _, Ori, Feat, _), box_at(Feat, Ori, L, Box),
     with_reserved(Box, with_reserved(above(H), clear_space(L, H, 20))),
     restore_gripper(H, L).
 
@@ -604,7 +618,7 @@ restore_gripper_(H, L) :-
 %   (the collide stack grows upward, as in Appendix F), when that landing
 %   is safe (spot_safe/2); else the nearest free spot on the table.
 auto_spot(Nominal, Moved, Spot) :-
-    cw(W), world_landing(W, Nominal, Moved, L0),
+    near_landing(Moved, Nominal, W), world_landing(W, Nominal, Moved, L0),
     (   spot_safe(Moved, L0) -> Spot = Nominal
     ;   free_spot(Moved, Nominal, Spot)
     ).
@@ -635,8 +649,7 @@ note_spot(Nominal, Moved, Spot) :-
 %   safePlacement(yes) it must also rest on the table or on exactly one
 %   part, touch none from below, and have its centre over its support.
 spot_safe(O, L) :-
-    cw(W), world_object(W, O, _, Ori, Feat),
-    box_at(Feat, Ori, L, Box),
+    near_box_at(O, L, Box, W),
     world_column_offenders(W, Box, O, []),
     \+ ( reserved_box(R), boxes_overlap(Box, R) ),
     \+ simple_problem_at(L),
@@ -666,9 +679,8 @@ simple_problem_at([X,Y,Z]) :-
 %   The nearest spot on the table, on rings of 0.25 in around Near, where
 %   Moved's footprint touches no other object and the arm can reach.
 free_spot(O, [X0,Y0|_], Spot) :-
-    cw(W), world_object(W, O, _, Ori, Feat),
     (   ring_point([X0,Y0], [X1,Y1]),
-        box_at(Feat, Ori, [X1,Y1,0], Box),
+        near_box_at(O, [X1,Y1,0], Box, W),
         \+ ( world_object_box(W, N, B), N \== O, footprints_overlap(Box, B) ),
         \+ ( reserved_box(R), footprints_overlap(Box, R) ),
         \+ simple_problem_at([X1,Y1,0])
@@ -703,7 +715,7 @@ clear_top_of(O, Keep) :-
     subtask(clear_top(O), with_reserved(above(O), clear_top_of(O, Keep, 8))).
 
 clear_top_of(O, Keep, N) :-
-    cw(W), world_on_top_of(W, O, Tops0),
+    near_object(O, W), world_on_top_of(W, O, Tops0),
     held(H), exclude(is_either(H, Keep), Tops0, Tops),
     (   Tops = [T|_]
     ->  say("  ~w has ~w on top of it.", [O, T]),
@@ -713,7 +725,7 @@ clear_top_of(O, Keep, N) :-
         ->  fail_task("cannot clear the top of ~w: ~w keeps coming back", [O, T])
         ;   ask_yes_no(Mode, Q)
         ->  correction("CORRECTION PREDICATE: Clear Top Of ~w", [O]),
-            cw(W1), top_spot_nominal(W1, O, T, S0), top_spot(O, T, S),
+            near_top_spot(O, T, W1), top_spot_nominal(W1, O, T, S0), top_spot(O, T, S),
             note_spot(S0, T, S),
             fetchFromTo_(T, top_spot(O, T), auto),
             N1 is N - 1,
@@ -732,9 +744,14 @@ is_either(A, B, T) :- ( T == A ; T == B ), !.
 %   (auto_spot/3: on the cleared object's pile again, in reserved space)
 %   is replaced by a free one.
 top_spot(O, T, Spot) :-
-    cw(W),
+    near_top_spot(O, T, W),
     top_spot_nominal(W, O, T, S0),
     auto_spot(S0, T, Spot).
+
+%   What top_spot_nominal/4 asks about: O, T and the collide stack's column.
+near_top_spot(O, T, W) :-
+    collide_stack(C),
+    world_store_near([O, T], [C], W).
 
 top_spot_nominal(W, O, T, S0) :-
     collide_stack(C),
@@ -803,7 +820,7 @@ reserved_box(Box) :-
     (   R = column(Dest, A)
     ->  dest_column(Dest, A, Box)
     ;   R = above(O)
-    ->  cw(W), world_object_box(W, O, box(X0,X1,Y0,Y1,_,Top)),
+    ->  world_store_object(O, L, Ori, F, _), box_at(F, Ori, L, box(X0,X1,Y0,Y1,_,Top)),
         Box = box(X0,X1,Y0,Y1,Top,1000)
     ;   Box = R
     ).
@@ -815,7 +832,8 @@ reserved_box(Box) :-
 %   clears things out of the way: the column Object will fill, above the
 %   destination point or above the top of the object to put it on.
 dest_column(Dest, A, box(X0,X1,Y0,Y1,Z,1000)) :-
-    cw(W),
+    ( Dest = on(B) -> Ns = [A, B] ; Ns = [A] ),
+    world_store_near(Ns, [], W),
     world_object(W, A, _, Ori, Feat),
     (   Dest = on(B)
     ->  world_object_box(W, B, box(_,_,_,_,_,Z)),
@@ -845,11 +863,11 @@ putOn_body(A, B) :-
     say("SUB TASK: PUT ON. Put ~w on ~w.", [A, B]),
     comment("SUB TASK: Put ~w ON ~w", [A, B]),
     must_exist(A), must_exist(B), distinct(A, B),
-    (   cw(W0), world_rests_on(W0, A, B), \+ held(A)
+    (   world_store_near([A, B], [], W0), world_rests_on(W0, A, B), \+ held(A)
     ->  true
     ;   clear_top_of(B, A),
         fetchFromTo_(A, on(B), task),
-        (   cw(W), world_rests_on(W, A, B) -> true
+        (   world_store_near([A, B], [], W), world_rests_on(W, A, B) -> true
         ;   fail_task("~w did not come to rest on ~w", [A, B])
         )
     ).
@@ -860,7 +878,7 @@ mate_body(A, B) :-
     say("SUB TASK: MATE. Mating ~w to ~w .", [A, B]),
     comment("SUB TASK: Mate ~w TO ~w", [A, B]),
     must_exist(A), must_exist(B), distinct(A, B),
-    cw(W),
+    world_store_near([A, B], [], W),
     (   world_rests_on(W, B, A) -> Top = B
     ;   world_rests_on(W, A, B) -> Top = A
     ;   putOn_(A, B), Top = A
@@ -898,22 +916,38 @@ fasten_body(A, B) :-
     say("SUB TASK: FASTEN. Fastening ~w to ~w .", [A, B]),
     comment("SUB TASK: Fasten ~w TO ~w", [A, B]),
     must_exist(A), must_exist(B), distinct(A, B),
-    cw(W0),
+    near_melt(A, B, W0, Near),
     (   world_rests_on(W0, A, B) -> true
     ;   fail_task("~w is not on top of ~w, so it cannot be fastened to it", [A, B])
     ),
     world_melt(W0, A, B, W),
-    (   world_problem(W, Why)
+    (   world_problem_of(W, Near, Why)
     ->  problem_text(Why, T),
         fail_task("fastening ~w to ~w would leave ~w", [A, B, T])
     ;   true
     ),
     say("SUB TASK: MELT. Melting ~w to ~w.", [A, B]),
     comment("SUB TASK: Melt ~w TO ~w (make one)", [A, B]),
-    set_world(W),
+    world_object(W, B, LB, OB, FB), world_object_attrs(W, B, AB),
+    world_store_remove(A),
+    world_store_update(B, becomes(obj(B, LB, OB, FB, AB))),
     say("~w has been removed from the world.", [A]),
     say("Now ~w is part of ~w.", [A, B]),
     (   world_held(W, A) -> unGrip_, depart_(_) ; true ).
+
+becomes(New, _, New).
+
+%   For fastening A to B: the objects whose footprints meet A's or B's
+%   grown one (Near: only they can be in a new overlap, or lose their
+%   support), in a local world that also holds whatever meets theirs.
+near_melt(A, B, W, Near) :-
+    world_store_near([A, B], [], W1),
+    world_melt(W1, A, B, W2),
+    world_object_box(W1, A, BA), world_object_box(W2, B, BB),
+    world_store_near([A, B], [BA, BB], W3),
+    world_objects(W3, Near),
+    findall(Box, ( member(N, Near), world_object_box(W3, N, Box) ), Boxes),
+    world_store_near(Near, Boxes, W).
 
 %   What world_problem/2 found, as the end of a sentence.
 problem_text(overlap(A, B), T) :- format(atom(T), "~w overlapping ~w", [A, B]).
@@ -936,26 +970,27 @@ unGrip_ :-
 %   The released object comes to rest on the highest top below it that
 %   its footprint meets (or the table).
 release(H) :-
-    cw(W0), world_set_held(W0, nothing, W1),
-    (   H \== nothing, world_object(W1, H, [X,Y,_], _, _)
-    ->  world_rest_level(W1, H, Z1),
-        world_update_object(W1, H, set_loc([X,Y,Z1]), W)
-    ;   W = W1
-    ),
-    set_world(W).
+    world_store_set_held(nothing),
+    (   H \== nothing, world_store_object(H, [X,Y,_], _, _, _)
+    ->  near_object(H, W),
+        world_rest_level(W, H, Z1),
+        world_store_update(H, set_loc([X,Y,Z1]))
+    ;   true
+    ).
 
 set_loc(L, obj(N,_,O,F,A), obj(N,L,O,F,A)).
+renamed_to(New, obj(_,L,O,F,A), obj(New,L,O,F,A)).
 
 grip_ :-
     arm_point(p(X,Y,Z,P,R,_)),
-    cw(W),
-    (   world_held(W, H), H \== nothing -> O = H
-    ;   world_object(W, O, L, _, _), same_point(L, [X,Y,Z]) -> true
-    ;   world_point_occupant(W, [X,Y,Z], nothing, O1)
+    world_store_near([], [[X,Y]], W0),
+    (   world_held(W0, H), H \== nothing -> O = H, W = W0
+    ;   world_object(W0, O, L, _, _), same_point(L, [X,Y,Z]) -> near_object(O, W)
+    ;   world_point_occupant(W0, [X,Y,Z], nothing, O1)
     ->  %   Objects are gripped at their bottom centre, and move with it.
         loc(O1, L1, _),
         fail_task("the gripper is inside ~w, away from the point it is gripped at (~w)", [O1, L1])
-    ;   O = nothing
+    ;   O = nothing, W = W0
     ),
     (   O \== nothing, \+ world_held(W, O), world_on_top_of(W, O, [T|_])
     ->  fail_task("~w has ~w on top of it; lifting it would leave ~w in the air", [O, T, T])
@@ -965,7 +1000,7 @@ grip_ :-
     (   O == nothing -> Wd = 0 ; world_object(W, O, _, [_,_,Wd], _) ),
     perform(grip(Wd), p(X,Y,Z,P,R,Wd)),
     (   O == nothing -> true
-    ;   cw(W1), world_set_held(W1, O, W2), set_world(W2)
+    ;   world_store_set_held(O)
     ).
 
 rotate_(D) :- subtask(rotate(D), rotate_body(D)).
@@ -974,8 +1009,11 @@ rotate_body(D) :-
     comment("PREDICATE: Rotate Gripper", []),
     arm_point(p(X,Y,Z,P,R0,G)),
     R is R0 + D,
-    cw(W), world_held(W, H),
+    world_store_held(H),
     (   H \== nothing,
+        world_store_object(H, HL, [HP,HR0,HG], HF, _), HR is HR0 + D,
+        box_at(HF, [HP,HR,HG], HL, HBox),
+        world_store_near([H], [HBox], W),
         world_update_object(W, H, roll_by(D), W1),
         world_object_box(W1, H, Box),
         box_overlapping(W1, Box, H, O)
@@ -1216,14 +1254,13 @@ message_to_text_(E, T) :-
 remove(O) :-
     user_task(remove(O),
               ( object_arg(O),
-                cw(W0),
+                near_object(O, W0),
                 (   world_on_top_of(W0, O, [T|_])
                 ->  fail_task("~w has ~w on top of it", [O, T])
                 ;   true
                 ),
-                world_remove_object(W0, O, W1),
-                (   world_held(W1, O) -> world_set_held(W1, nothing, W) ; W = W1 ),
-                set_world(W),
+                world_store_remove(O),
+                (   world_store_held(O) -> world_store_set_held(nothing) ; true ),
                 say("~w has been removed from the world.", [O]) )).
 
 %!  rename(+Object, +NewName) is semidet.
@@ -1237,14 +1274,12 @@ rename(O, New) :-
                 (   \+ atom(New) -> fail_task("~q is not a name", [New])
                 ;   world_name_problem(New, Why) -> fail_task("~w", [Why])
                 ;   New == O -> true
-                ;   cw(W), world_object(W, New, _, _, _)
+                ;   world_store_object(New, _, _, _, _)
                 ->  fail_task("there is already an object ~w in the world", [New])
                 ;   true
                 ),
-                cw(W0),
-                world_update_object(W0, O, [obj(_,L,Or,F,A), obj(New,L,Or,F,A)]>>true, W1),
-                (   world_held(W1, O) -> world_set_held(W1, New, W) ; W = W1 ),
-                set_world(W),
+                world_store_update(O, renamed_to(New)),
+                (   world_store_held(O) -> world_store_set_held(New) ; true ),
                 say("~w is now called ~w.", [O, New]) )).
 
 %!  insert(+Object) is semidet.
@@ -1261,7 +1296,7 @@ insert(O) :-
 new_name_arg(O) :-
     (   \+ atom(O) -> fail_task("~q is not an object name", [O])
     ;   world_name_problem(O, Why) -> fail_task("~w", [Why])
-    ;   cw(W0), world_object(W0, O, _, _, _) -> fail_task("~w is already in the world", [O])
+    ;   world_store_object(O, _, _, _, _) -> fail_task("~w is already in the world", [O])
     ;   true
     ).
 
@@ -1292,15 +1327,14 @@ insert_(O, L0, F) :-
     F = [_,Wd,_], G is min(Wd, 3),
     Ori = [-90,0,G],
     box_at(F, Ori, L, Box),
-    cw(W),
+    world_store_near([], [Box], W),
     (   world_box_offenders(W, Box, O, [X|_])
     ->  fail_task("~w would overlap ~w", [O, X])
     ;   L = [_,_,Z], world_support_level(W, L, O, S), \+ same_number(S, Z)
     ->  fail_task("~w would float at ~w: nothing is under it", [O, L])
     ;   true
     ),
-    world_add_object(W, obj(O, L, Ori, F, []), W1),
-    set_world(W1),
+    world_store_add(obj(O, L, Ori, F, [])),
     say("~w inserted at ~w.", [O, L]).
 
 speed(N) :-

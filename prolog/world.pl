@@ -46,6 +46,7 @@
             world_column_offenders/4,     % +W, +Box, +Exclude, -Names
             world_centre_supported/2,     % +W, +Name
             world_problem/2,              % +W, -Why
+            world_problem_of/3,           % +W, +Names, -Why
             world_box_offenders/4,        % +W, +Box, +Exclude, -Names
             world_box_free/3,             % +W, +Box, +Exclude
             world_max_top/3,              % +W, +Exclude, -Top
@@ -334,6 +335,27 @@ world_problem(W, Why) :-
         \+ same_number(Z, 0), \+ world_rests_on(W, O, _)
     ->  Why = floats(O)
     ;   H \== nothing, world_object(W, H, L, _, _),
+        \+ ( world_arm(W, AL, _), same_point(L, AL) )
+    ->  Why = held_away(H)
+    ).
+
+%!  world_problem_of(+W, +Names, -Why) is semidet.
+%
+%   world_problem/2's rules, for the problems Names are in: an overlap
+%   with one of them, one of them floating, the held one away from the
+%   arm.  On a world that had no problem before a change to Names, and
+%   that holds what meets their footprints, it finds what world_problem/2
+%   would on the whole world (the planner's fasten asks its local world).
+world_problem_of(W, Names, Why) :-
+    world_held(W, H),
+    (   world_object_box(W, A, BA), world_object_box(W, B, BB), A @< B,
+        ( memberchk(A, Names) ; memberchk(B, Names) ),
+        boxes_overlap(BA, BB)
+    ->  Why = overlap(A, B)
+    ;   world_object(W, O, [_,_,Z], _, _), O \== H, memberchk(O, Names),
+        \+ same_number(Z, 0), \+ world_rests_on(W, O, _)
+    ->  Why = floats(O)
+    ;   H \== nothing, memberchk(H, Names), world_object(W, H, L, _, _),
         \+ ( world_arm(W, AL, _), same_point(L, AL) )
     ->  Why = held_away(H)
     ).

@@ -9,6 +9,8 @@
 :- use_module('../../prolog/world').
 :- use_module('../../prolog/worldfile').
 :- use_module('../../prolog/miclog').
+:- use_module('../../prolog/motion').
+:- use_module('../../prolog/world_store').
 
 time_runs(Label, N, Setup, Goal) :-
     numlist(1, N, Is),
@@ -114,7 +116,94 @@ bench_miclog :-
     format("planner MOVES.MIC per line: ~3f ms (lines 1-200) | ~3f ms (lines 3,001-3,200) | ratio ~2fx~n", [A, B, R]),
     delete_file(F).
 
+/* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
+   The planner's cost per motion (issue 11).
+
+   The baseline of a task is a replay of its own motions with no search:
+   the same primitives (planner:perform/2, the gripper's bookkeeping), the
+   same listeners, from the same world, in a straight line.  The scaling
+   bench runs Appendix A's assemble in cells of 5 to 160 parts (the three
+   parts, and 0.5 in cubes on a grid away from the task's paths), so the
+   task and its 41 motions are the same and only the cell grows.  Each
+   figure is the median of several runs, wall time with output silenced.
+   - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
+
+:- dynamic motion_seen/3.
+
+note_motion(E) :-
+    (   motion_kind(E, Kind, To)
+    ->  planner:held(H), assertz(motion_seen(Kind, To, H))
+    ;   true
+    ).
+
+motion_kind(moved(_, To, _), move, To).
+motion_kind(opened(_, To), open, To).
+motion_kind(gripped(_, To, W), grip(W), To).
+motion_kind(rotated(D, _, _, To), rotate(D), To).
+
+%   The motions Goal makes from World: Kind, target and what is held after.
+recorded_motions(World, Goal, Ms) :-
+    retractall(motion_seen(_, _, _)),
+    reset_planner, set_world(World),
+    motion_add_listener(bench_record, user:note_motion),
+    with_output_to(string(_), once(Goal)),
+    motion_remove_listener(bench_record),
+    findall(m(K, T, H), motion_seen(K, T, H), Ms).
+
+replay(Ms) :- planner:user_task(replay, foldl(replay_motion, Ms, nothing, _)).
+
+replay_motion(m(K, To, H), H0, H) :-
+    planner:perform(K, To),
+    (   H == H0 -> true
+    ;   H == nothing -> planner:release(H0)
+    ;   world_store:world_store_set_held(H)
+    ).
+
+median_ms(N, Setup, Goal, Ms) :-
+    numlist(1, N, Is),
+    maplist([_, T]>>( call(Setup), get_time(W0),
+                      ( with_output_to(string(_), Goal) -> true ; throw(bench_failed(Goal)) ),
+                      get_time(W1), T is (W1 - W0) * 1000 ), Is, Ts),
+    msort(Ts, Sorted), length(Sorted, L), M is L // 2, nth0(M, Sorted, Ms).
+
+assemble_a :- assemble(part1, part2, [8.0,0.0,0.0]).
+
+bench_assemble_replay :-
+    world_initial(W),
+    recorded_motions(W, assemble_a, Ms), length(Ms, NM),
+    median_ms(101, setup_a, assemble_a, TA),
+    median_ms(101, setup_a, replay(Ms), TR),
+    R is TA / TR, PM is TA / NM * 1000,
+    ( TA =< 0.5 -> Met = met ; Met = 'NOT met' ),
+    format("planner assemble (Appendix A): ~3f ms median (~1f us a motion) | replay of its ~d motions, no search: ~3f ms | ratio ~2fx | goal <= 0.5 ms: ~w~n",
+           [TA, PM, NM, TR, R, Met]).
+
+%   Appendix A's cell and N - 3 small cubes on a grid behind the arm.
+scale_world(N, w(Os, A, H)) :-
+    world_initial(w(Os0, A, H)),
+    Extra is N - 3,
+    findall(obj(Nm, [X,Y,0], [-90,0,0.5], [0.5,0.5,0.5], [colour-red]),
+            ( between(1, Extra, I), atom_concat(cube, I, Nm), J is I - 1,
+              X is -4 - 0.6*(J mod 10), Y is -6 + 0.6*(J // 10) ),
+            Xs),
+    append(Os0, Xs, Os).
+
+bench_scaling :-
+    Ns = [5, 20, 40, 80, 160],
+    maplist([N, N-PM]>>( scale_world(N, W),
+                         recorded_motions(W, assemble_a, Ms), length(Ms, NM),
+                         median_ms(31, ( reset_planner, set_world(W) ), assemble_a, T),
+                         PM is T / NM * 1000 ),
+            Ns, Ps),
+    memberchk(5-P5, Ps), memberchk(160-P160, Ps), R is P160 / P5,
+    ( R =< 1.5 -> Met = met ; Met = 'NOT met' ),
+    format("planner per motion (Appendix A's assemble, 41 motions) by parts in the cell:"),
+    forall(member(N-PM, Ps), format(" ~d: ~1f us", [N, PM])),
+    format(" | ratio 160/5 ~2fx | goal <= 1.5x: ~w~n", [R, Met]).
+
 main :-
+    bench_assemble_replay,
+    bench_scaling,
     time_runs('assemble (Appendix A)', 50, setup_a, assemble(part1, part2, [8.0,0.0,0.0])),
     time_runs('stack (Appendix F)', 50, setup_f, stack(part1, part2, part3, [3.0,3.0,0.0])),
     time_runs('20-part tower reversal (20 tasks)', 5, setup_tower, reverse_tower),
