@@ -25,7 +25,7 @@ user:message_hook(plunit(S), silent, _) :-
 %   (each loads what it uses, so any of them runs alone).
 suites([test_render, test_world, test_golden, test_planner, test_worldfile, test_miclog,
         test_boundaries, test_props, test_safety, test_pragma, test_worldfile_mutations,
-        test_launcher, test_relations, test_svg, test_memory]).
+        test_launcher, test_relations, test_svg, test_memory, test_world_store]).
 
 chosen(Ts) :-
     current_prolog_flag(argv, Argv),
