@@ -89,8 +89,10 @@
 :- use_module(miclog).
 :- use_module(ask).
 :- use_module(render).
-:- use_module(worldfile).
-:- use_module(svg).
+%   Loaded when first used (a world file, a picture): half of the
+%   planner's start-up was loading them, and most sessions need neither.
+:- autoload(worldfile, [worldfile_load/2, worldfile_load/3]).
+:- autoload(svg, [cell_svg/1]).  % the arm included: svg.pl loads robot.pl
 
 :- dynamic
     setting/2,              % speed, auto_answer, safe_placement, connected, port

@@ -125,35 +125,38 @@ world_store_held(H) :- held_(H).
 %   objects and places.
 world_store_near(Names, Regions, w(Os, Arm, H)) :-
     held_(H), arm_(Arm),
-    (   regions_keys(Regions, Keys)
-    ->  findall(N, ( member(K, Keys), cell_(K, N) ), Ns0),
-        findall(N, big_(N), Bs),
-        append([Names, [H|Ns0], Bs], Ns1),
-        sort(Ns1, Ns2),
-        findall(S-obj(N,L,O,F,A), ( member(N, Ns2), obj_(N, S, L, O, F, A) ), Ps),
+    (   regions_names(Regions, Ns0, Ns1)
+    ->  findall(N, big_(N), Ns1, Names),
+        sort([H|Ns0], Ns),
+        findall(S-obj(N,L,O,F,A), ( member(N, Ns), obj_(N, S, L, O, F, A) ), Ps),
         keysort(Ps, Ps1),
         pairs_values(Ps1, Os)
     ;   world_store_world(w(Os, _, _))         % a region too big to list
     ).
 
-regions_keys(Rs, Keys) :-
-    foldl(region_keys, Rs, [], Keys0),
-    sort(Keys0, Keys).
+%   The names filed in the cells the regions meet, as a difference list;
+%   fails when a region meets too many cells.
+regions_names([], Ns, Ns).
+regions_names([R|Rs], Ns0, Ns) :-
+    region_range(R, IX0, IX1, IY0, IY1),
+    findall(N, ( between(IX0, IX1, IX), between(IY0, IY1, IY),
+                 K is IX * 1000003 + IY, cell_(K, N) ), Ns0, Ns1),
+    regions_names(Rs, Ns1, Ns).
 
-region_keys(R, Ks0, Ks) :-
-    region_box(R, Box),
-    box_keys(Box, Ks1),
-    append(Ks1, Ks0, Ks).
+region_range(box(X0,X1,Y0,Y1,_,_), IX0, IX1, IY0, IY1) :- !,
+    cell_range(X0, X1, Y0, Y1, IX0, IX1, IY0, IY1).
+region_range([X,Y|_], IX0, IX1, IY0, IY1) :-
+    cell_range(X, X, Y, Y, IX0, IX1, IY0, IY1).
 
-region_box(box(X0,X1,Y0,Y1,_,_), box(X0,X1,Y0,Y1,0,0)) :- !.
-region_box([X,Y|_], box(X,X,Y,Y,0,0)).
-
-%   The keys of the cells a footprint meets; fails when there are too many.
-box_keys(box(X0,X1,Y0,Y1,_,_), Keys) :-
+cell_range(X0, X1, Y0, Y1, IX0, IX1, IY0, IY1) :-
     cell_size(C), cell_margin(M), max_cells(Max),
     IX0 is floor((X0 - M) / C), IX1 is floor((X1 + M) / C),
     IY0 is floor((Y0 - M) / C), IY1 is floor((Y1 + M) / C),
-    (IX1 - IX0 + 1) * (IY1 - IY0 + 1) =< Max,
+    (IX1 - IX0 + 1) * (IY1 - IY0 + 1) =< Max.
+
+%   The keys of the cells a footprint meets; fails when there are too many.
+box_keys(box(X0,X1,Y0,Y1,_,_), Keys) :-
+    cell_range(X0, X1, Y0, Y1, IX0, IX1, IY0, IY1),
     findall(K, ( between(IX0, IX1, IX), between(IY0, IY1, IY), K is IX * 1000003 + IY ), Keys).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
