@@ -149,8 +149,11 @@ record(E) :-
 
 %   The world as it is when event S is heard: the changes since the last.
 note_world(Open, S) :-
-    findall(C, retract(pending_(C)), Cs),
-    (   Cs \== [], open_request(Open, R) -> assertz(delta_(R, S, Cs)) ; true ).
+    (   \+ pending_(_)
+    ->  true
+    ;   findall(C, retract(pending_(C)), Cs),
+        (   open_request(Open, R) -> assertz(delta_(R, S, Cs)) ; true )
+    ).
 
 %!  memory_world_change(+Change) is det.
 %
