@@ -63,6 +63,9 @@
 :- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:), motion_rehearse(0),
                   motion_set_stop_check(0).
 
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+
 :- dynamic listener/2, actuator/1, rehearsing/0, stop_check/1.
 
 %!  motion_add_listener(+Id, :Goal) is det.
@@ -70,23 +73,44 @@
 %   call(Goal, Event) runs for every event.  Re-adding an Id replaces it.
 motion_add_listener(Id, Goal) :-
     retractall(listener(Id, _)),
-    assertz(listener(Id, Goal)).
+    assertz(listener(Id, Goal)),
+    compile_dispatch.
 
 motion_remove_listener(Id) :-
-    retractall(listener(Id, _)).
+    retractall(listener(Id, _)),
+    compile_dispatch.
 
 %!  motion_notify(+Event) is det.
 %
 %   A listener that fails or raises is reported and does not stop the
 %   others or the task.
 motion_notify(_) :- rehearsing, !.
-motion_notify(Event) :-
-    forall(listener(Id, G),
-           (   catch(call(G, Event), E,
-                     print_message(warning, format("listener ~w: ~q", [Id, E])))
-           ->  true
-           ;   true
-           )).
+motion_notify(Event) :- dispatch(Event).
+
+/* Every motion sends several events to every listener, so the listeners
+   are called from one clause, rebuilt when one is added or removed:
+
+       dispatch(E) :- ( catch(console:console_listener(E), X, heard(console, X)) -> true ; true ),
+                      ( catch(miclog:miclog_listener(E), X, heard(miclog, X)) -> true ; true ), ...
+
+   which calls each goal directly, in registration order (looking the
+   listeners up and building each call per event cost a third of a
+   motion's time; issue 11). */
+:- dynamic dispatch/1.
+dispatch(_).
+
+compile_dispatch :-
+    findall(Id-G, listener(Id, G), Ls),
+    foldl(dispatch_goal(E), Ls, true, Body),
+    retractall(dispatch(_)),
+    assertz((dispatch(E) :- Body)).
+
+dispatch_goal(E, Id-G0, B0, (B0, (catch(M:G, X, motion:heard(Id, X)) -> true ; true))) :-
+    strip_module(G0, M, P),
+    P =.. L0, append(L0, [E], L1), G =.. L1.
+
+heard(Id, E) :-
+    print_message(warning, format("listener ~w: ~q", [Id, E])).
 
 %!  motion_set_actuator(:Goal) is det.
 %
