@@ -118,9 +118,9 @@ run:
 web-shots: all
 	RVG_WEB_SHOTS=$(CURDIR)/docs/img sh tests/web/live.sh
 
+# Every benchmark, then their goals as one table (tests/bench.sh).
 bench: all
-	$(SWIPL) -q -g main -t halt tests/prolog/bench.pl
-	@for p in $(PARTS); do $(MAKE) -C $$p bench || exit 1; done
+	@SWIPL=$(SWIPL) MAKE=$(MAKE) sh tests/bench.sh
 
 fuzz: deps-fuzz all
 	@for p in $(PARTS); do $(MAKE) -C $$p fuzz || exit 1; done

@@ -121,6 +121,11 @@ int main(void)
            1e9 / ik, 1e9 / ikf, ikf / ik);
     printf("kin bench: FK %.1f ns/solve, its libm floor %.1f ns: the solve takes %.2fx the floor (checksum %.3g)\n",
            1e9 / fk, 1e9 / fkf, fkf / fk, sink);
+    /* the summary rows make bench collects (tests/bench.sh) */
+    printf("goal | IK solves/s | %.1fM/s | its libm floor %.1fM/s | %.2fx the floor's time | >= 10M/s | %s\n",
+           ik / 1e6, ikf / 1e6, ikf / ik, ik >= 1e7 ? "met" : "NOT met");
+    printf("goal | FK solves/s | %.1fM/s | its libm floor %.1fM/s | %.2fx the floor's time | >= 10M/s | %s\n",
+           fk / 1e6, fkf / 1e6, fkf / fk, fk >= 1e7 ? "met" : "NOT met");
   }
   return 0;
 }

@@ -128,6 +128,10 @@ static int rss(const char *micc, const char *path)
   rmdir(dir);
   printf("micc bench: peak memory %.1f MB for a %.1f MB source = %.2fx its size (goal: at most 3x)\n",
          ru.ru_maxrss / 1024.0, st.st_size / 1048576.0, ru.ru_maxrss * 1024.0 / (double)st.st_size);
+  /* the summary row make bench collects (tests/bench.sh) */
+  double r = ru.ru_maxrss * 1024.0 / (double)st.st_size;
+  printf("goal | micc peak memory | %.1f MB | its source %.1f MB | %.2fx | <= 3x | %s\n",
+         ru.ru_maxrss / 1024.0, st.st_size / 1048576.0, r, r <= 3.0 ? "met" : "NOT met");
   return 0;
 }
 

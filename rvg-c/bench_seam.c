@@ -542,27 +542,36 @@ int main(int argc, char **argv)
          " | ratio %.2fx (N=%d)\n", em, e9, tm, t9, em / tm, ntrials);
   printf("seam   first byte, rvg '?- moveArm(...)' line: median %.2f ms p90 %.2f ms"
          " (so English and Pragma take ~%.2f ms of rvg's median)\n", gm, g9, em - gm);
-  printf("seam   target rvg median <= 2 ms: %s (%.2f ms)\n", em <= 2.0 ? "met" : "NOT met", em);
+  printf("seam   target rvg median <= 1 ms: %s (%.2f ms)\n", em <= 1.0 ? "met" : "NOT met", em);
+  printf("goal | sentence to first byte on the line, median | %.2f ms | planner toplevel, the goal typed %.2f ms | %.2fx | <= 1 ms | %s\n",
+         em, tm, em / tm, em <= 1.0 ? "met" : "NOT met");
   fflush(stdout);
 
-  /* 2. start-up: rvg -c against swipl loading the planner, alternating */
+  /* 2. start-up: rvg -c against swipl loading the planner, and against
+  ** SWI-Prolog's own boot (the floor under both), in turn */
   char *rargv[] = { rvg, "--quiet", "-c", "where is part1?", NULL };
   char *sargv[] = { (char *)swipl, "-q", "-g",
                     "create_prolog_flag(rvg_embedded,true,[]), use_module('prolog/planner'), "
                     "planner:loc(part1,L,_), print(L), nl", "-t", "halt", NULL };
+  char *bargv[] = { (char *)swipl, "-f", "none", "-q", "-g", "print(booted), nl", "-t", "halt", NULL };
   const char *rerr = tmpfile_path("startup-rvg.err"), *serr = tmpfile_path("startup-swipl.err");
-  double *sr = calloc((size_t)nstart, sizeof *sr), *ss = calloc((size_t)nstart, sizeof *ss);
-  if (!sr || !ss) die("out of memory");
+  double *sr = calloc((size_t)nstart, sizeof *sr), *ss = calloc((size_t)nstart, sizeof *ss),
+         *sb = calloc((size_t)nstart, sizeof *sb);
+  if (!sr || !ss || !sb) die("out of memory");
   for (int i = 0; i < 2 + nstart; i++) {       /* two warm-ups: the page cache */
     double a = run_once(rargv, root, "[5,5,0]", rerr);
     double b = run_once(sargv, root, "[5,5,0]", serr);
-    if (i >= 2) { sr[i - 2] = a; ss[i - 2] = b; }
+    double c = run_once(bargv, root, "booted", serr);
+    if (i >= 2) { sr[i - 2] = a; ss[i - 2] = b; sb[i - 2] = c; }
   }
-  double rm, r9, sm, s9;
+  double rm, r9, sm, s9, bm, b9;
   stats(sr, nstart, &rm, &r9);
   stats(ss, nstart, &sm, &s9);
-  printf("seam   start-up:   rvg median %.0f ms | swipl planner %.0f ms | ratio %.2fx (N=%d)\n",
-         rm, sm, rm / sm, nstart);
-  free(te); free(tt); free(tg); free(sr); free(ss);
+  stats(sb, nstart, &bm, &b9);
+  printf("seam   start-up:   rvg median %.0f ms | swipl planner %.0f ms | ratio %.2fx"
+         " | swipl's own boot %.0f ms (N=%d)\n", rm, sm, rm / sm, bm, nstart);
+  printf("goal | rvg start-up, median | %.0f ms | swipl loading the planner %.0f ms; swipl's bare boot %.0f ms"
+         " | %.2fx; %.2fx | <= 40 ms | %s\n", rm, sm, bm, rm / sm, rm / bm, rm <= 40.0 ? "met" : "NOT met");
+  free(te); free(tt); free(tg); free(sr); free(ss); free(sb);
   return 0;
 }

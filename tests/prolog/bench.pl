@@ -176,7 +176,9 @@ bench_assemble_replay :-
     R is TA / TR, PM is TA / NM * 1000,
     ( TA =< 0.5 -> Met = met ; Met = 'NOT met' ),
     format("planner assemble (Appendix A): ~3f ms median (~1f us a motion) | replay of its ~d motions, no search: ~3f ms | ratio ~2fx | goal <= 0.5 ms: ~w~n",
-           [TA, PM, NM, TR, R, Met]).
+           [TA, PM, NM, TR, R, Met]),
+    format("goal | planner: Appendix A's assemble | ~3f ms | replay of its ~d motions ~3f ms | ~2fx | <= 0.5 ms | ~w~n",
+           [TA, NM, TR, R, Met]).
 
 %   Appendix A's cell and N - 3 small cubes on a grid behind the arm.
 scale_world(N, w(Os, A, H)) :-
@@ -199,7 +201,9 @@ bench_scaling :-
     ( R =< 1.5 -> Met = met ; Met = 'NOT met' ),
     format("planner per motion (Appendix A's assemble, 41 motions) by parts in the cell:"),
     forall(member(N-PM, Ps), format(" ~d: ~1f us", [N, PM])),
-    format(" | ratio 160/5 ~2fx | goal <= 1.5x: ~w~n", [R, Met]).
+    format(" | ratio 160/5 ~2fx | goal <= 1.5x: ~w~n", [R, Met]),
+    format("goal | planner: cost a motion, 160 parts | ~1f us | 5 parts ~1f us | ~2fx | <= 1.5x | ~w~n",
+           [P160, P5, R, Met]).
 
 main :-
     bench_assemble_replay,
