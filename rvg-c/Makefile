@@ -89,7 +89,9 @@ conformance: rvg-asan
 bench_rvg: bench.o $(CORE:.c=.o)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ bench.o $(CORE:.c=.o) -lm
 
-# Both strategies on the robot corpus and the peer sentences, then the
+# Both strategies on the robot corpus and the peer sentences, in process
+# and as the whole rvg --syntax-only process on 100,000 sentences and on
+# sentences of 2,000 tokens (bench.c says how), then the
 # same robot corpus (the same tokens) through an equivalent SWI-Prolog
 # DCG, and the ratio of their ns/word on the sentences the DCG accepts
 # (the "same" lines: rvg timed again on exactly those).
@@ -97,9 +99,9 @@ bench_rvg: bench.o $(CORE:.c=.o)
 # conformance grammar (a fresh clone has no peer data).
 BENCH_2ND := $(if $(wildcard $(PEER)/expected.tsv),$(PEER)/bregs.syn $(PEER)/bregs.lex $(PEER)/expected.tsv,\
                ../tests/rvg/conformance/arm.syn ../tests/rvg/conformance/arm.lex ../tests/rvg/conformance/expected.tsv)
-bench: bench_rvg
+bench: bench_rvg rvg
 	@./bench_rvg ../lexicon/robot.syn ../lexicon/robot.lex ../tests/rvg/corpus.tsv \
-	  $(BENCH_2ND) -t bench-tokens.txt > bench.out
+	  $(BENCH_2ND) -t bench-tokens.txt -r ./rvg > bench.out
 	@swipl -q -g main -t halt ../tests/rvg/dcg_bench.pl bench-tokens.txt bench-dcgset.txt >> bench.out
 	@grep -v '^#' ../tests/rvg/corpus.tsv | grep -v '^$$' | \
 	  awk 'NR == FNR { keep[$$1] = 1; next } keep[FNR]' bench-dcgset.txt - > bench-dcgset.tsv
