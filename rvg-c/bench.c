@@ -280,19 +280,20 @@ static int bench(const char *syn, const char *lex, const char *corpus, const cha
     rvg_parse_init(&p, g, x, st);
     long words = 0, ok = 0, rounds = 0;
     size_t mem = 0, memmax = 0;
+    rvg_sentence s;                  /* one sentence's memory, reused */
+    memset(&s, 0, sizeof s);         /* as rvg --syntax-only does */
     double t0 = now(), t1;
     do {
       for (int i = 0; i < n; i++) {
-        rvg_sentence s;
-        rvg_sentence_split(&s, x, sent[i]);
+        rvg_sentence_resplit(&s, x, sent[i]);
         if (rvg_parse_run(&p, &s) == RVG_OK && rounds == 0) ok++;
         if (rounds == 0) { mem += p.mem; if (p.mem > memmax) memmax = p.mem; }
         words += s.n;
-        rvg_sentence_free(&s);
       }
       rounds++;
       t1 = now();
     } while (t1 - t0 < 1.0);
+    rvg_sentence_free(&s);
     double secs = t1 - t0;
     printf("%-6s %-9s %3d sentences (%ld parse) %6.0f words/s %7.0f ns/word  parse memory %5zu B/sentence (max %zu)\n",
            label, sname[st], n, ok, (double)words / secs, secs * 1e9 / (double)words,

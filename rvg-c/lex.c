@@ -485,14 +485,15 @@ static int ends(const char *w, const char *suf)
   return n > k && strcmp(w + (n - k), suf) == 0;
 }
 
-int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
+int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, rvg_lookup *out)
 {
+  size_t n = strlen(word), k = n < sizeof out->stem ? n : sizeof out->stem - 1;
   out->n = 0;
   out->suffix[0] = '\0';
-  snprintf(out->stem, sizeof out->stem, "%s", word);
+  memcpy(out->stem, word, k);
+  out->stem[k] = '\0';
   if (collect(x, word, 0, out)) return out->n;
   const int N = RVG_MORPH_NOUN, V = RVG_MORPH_VERB, NV = N | V;
-  size_t n = strlen(word);
   if (ends(word, "ies") && try_stem(x, word, 3, "y", NV, "s", out)) return out->n;
   if (ends(word, "es") && try_stem(x, word, 2, "", NV, "s", out)) return out->n;
   if (ends(word, "s") && !ends(word, "ss") && try_stem(x, word, 1, "", NV, "s", out)) return out->n;
@@ -507,6 +508,12 @@ int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
     if (ends(word, "ied") && try_stem(x, word, 3, "y", V, "ed", out)) return out->n;
     if (n > 4 && word[n - 3] == word[n - 4] && try_stem(x, word, 3, "", V, "ed", out)) return out->n;
   }
+  return 0;
+}
+
+int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
+{
+  if (rvg_lex_lookup_spelled(x, word, out)) return out->n;
   int cls = word[0] == '[' ? RVG_CLASS_COORD : is_number(word) ? RVG_CLASS_NUMBER
           : is_name_word(word) ? RVG_CLASS_NAME : is_file_word(word) ? RVG_CLASS_FILE
           : is_new_word(word) ? RVG_CLASS_NEW : RVG_CLASS_NONE;

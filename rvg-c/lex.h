@@ -91,6 +91,10 @@ typedef struct rvg_lookup {
 /* Look up a word (lower-case); classes are tried after spellings and
 ** morphology.  Returns the number of entries found. */
 int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out);
+/* The same without the token classes: only entries that spell the word,
+** exactly or as a stem with an inflection.  (A multiword join asks only
+** this: a class never makes one.) */
+int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, rvg_lookup *out);
 /* The most words a multiword spelling starting with `word` has (0: no
 ** multiword spelling starts with it), so the tokenizer tries only joins
 ** that can match. */

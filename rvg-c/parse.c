@@ -31,65 +31,85 @@
 
 /* ---------------------------------------------------------------- arena */
 
+/* The arena keeps its blocks from one sentence to the next: a reset only
+** goes back to the first block, so a sentence needing as much memory as
+** the one before takes no malloc and touches no new page.  What it keeps
+** is bounded by ARENA_KEEP; blocks beyond it are handed back at a reset. */
+#define ARENA_BLOCK 65536            /* the least block size */
+#define ARENA_KEEP (64u << 20)       /* the most bytes kept across a reset */
+
 typedef struct block {
-  struct block *next;                /* older block */
+  struct block *next;                /* the block filled after this one */
   size_t used, size;                 /* bytes used / available */
   max_align_t data[];                /* the memory */
 } block;
 
 struct rvg_arena {
-  block *head;                       /* newest block */
+  block *first;                      /* the block filled first */
+  block *cur;                        /* the block being filled */
   size_t total;                      /* bytes handed out since reset */
 };
 
 static void *arena_alloc(rvg_arena *a, size_t n)
 {
   n = (n + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
-  if (!a->head || a->head->used + n > a->head->size) {
-    size_t size = n > 65536 ? n : 65536;
-    block *b = malloc(sizeof *b + size);
-    if (!b) return NULL;
-    b->next = a->head;
-    b->used = 0;
-    b->size = size;
-    a->head = b;
+  block *b = a->cur;
+  while (!b || b->used + n > b->size) {
+    if (b && b->next && b->next->size >= n) {   /* a kept block */
+      b = b->next;
+      b->used = 0;
+      continue;
+    }
+    size_t size = n > ARENA_BLOCK ? n : ARENA_BLOCK;
+    block *nb = malloc(sizeof *nb + size);
+    if (!nb) return NULL;
+    nb->used = 0;
+    nb->size = size;
+    if (b) { nb->next = b->next; b->next = nb; }
+    else { nb->next = a->first; a->first = nb; }
+    b = nb;
   }
-  void *p = (char *)a->head->data + a->head->used;
-  a->head->used += n;
+  a->cur = b;
+  void *p = (char *)b->data + b->used;
+  b->used += n;
   a->total += n;
   return p;
 }
 
 static void arena_reset(rvg_arena *a)
 {
-  block *b = a->head;                /* keep the newest block only */
-  if (!b) return;
-  block *o = b->next;
-  while (o) { block *n = o->next; free(o); o = n; }
-  b->next = NULL;
-  b->used = 0;
+  size_t kept = 0;
+  block **link = &a->first;
+  while (*link && kept + (*link)->size <= ARENA_KEEP) {
+    kept += (*link)->size;
+    link = &(*link)->next;
+  }
+  for (block *o = *link; o;) { block *n = o->next; free(o); o = n; }
+  *link = NULL;
+  a->cur = a->first;
+  if (a->cur) a->cur->used = 0;
   a->total = 0;
 }
 
 static void arena_free(rvg_arena *a)
 {
-  block *b = a->head;
+  block *b = a->first;
   while (b) { block *n = b->next; free(b); b = n; }
-  a->head = NULL;
+  a->first = a->cur = NULL;
 }
 
 /* ------------------------------------------------------------- sentences */
 
-static int push_word(rvg_sentence *s, char ***words, int *cap, char *w)
+static int push_word(rvg_sentence *s, char *w)
 {
-  if (s->n + 1 >= *cap) {
-    int nc = *cap ? *cap * 2 : 16;
-    char **nw = realloc(*words, sizeof(char *) * (size_t)nc);
+  if (s->n + 1 >= s->wcap) {
+    int nc = s->wcap ? s->wcap * 2 : 16;
+    char **nw = realloc(s->word, sizeof(char *) * (size_t)nc);
     if (!nw) return -1;
-    *words = nw;
-    *cap = nc;
+    s->word = nw;
+    s->wcap = nc;
   }
-  (*words)[s->n++] = w;
+  s->word[s->n++] = w;
   return 0;
 }
 
@@ -139,19 +159,27 @@ static size_t file_len(const rvg_lexicon *x, const char *c)
 int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
 {
   memset(s, 0, sizeof *s);
+  return rvg_sentence_resplit(s, x, line);
+}
+
+int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line)
+{
   size_t len = strlen(line);
-  /* room for the words, separators and up to two inserted characters */
+  s->n = 0;
   /* room for the words and their NULs (2 len), coordinates rewritten
-  ** (under 2 len more), multiword joins (under 2 len more) and a '.' */
-  char *buf = malloc(6 * len + 64);
-  char **words = NULL;
-  int cap = 0;
-  if (!buf) return -1;
-  s->buf = buf;
+  ** (under 2 len more), multiword joins (under 2 len more) and a '.';
+  ** the reference tokenizer's copy of the line (len + 3) after that */
+  size_t need = 7 * len + 64;
+  if (s->bufcap < need) {
+    char *nb = realloc(s->buf, need);
+    if (!nb) return -1;
+    s->buf = nb;
+    s->bufcap = need;
+  }
+  char *buf = s->buf;
   char *out = buf;
   if (!x->extended) {                 /* the reference tokenizer */
-    char *tmp = malloc(len + 3), *t = tmp;
-    if (!tmp) return -1;
+    char *tmp = buf + 6 * len + 60, *t = tmp;
     int dot = 0, q = 0;
     for (const char *c = line; *c; c++) {
       char ch = (char)tolower((unsigned char)*c);
@@ -166,9 +194,8 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
       char *w = out;
       while (*c && !isspace((unsigned char)*c)) *out++ = *c++;
       *out++ = '\0';
-      if (push_word(s, &words, &cap, w) < 0) { free(tmp); return -1; }
+      if (push_word(s, w) < 0) return -1;
     }
-    free(tmp);
   } else {                            /* the robot tokenizer */
     const char *c = line;
     while (*c) {
@@ -200,8 +227,9 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
         c++;
       }
       *out++ = '\0';
-      if (push_word(s, &words, &cap, w) < 0) return -1;
+      if (push_word(s, w) < 0) return -1;
     }
+    char **words = s->word;
     /* join coordinates: [a,b,c] (a,b,c) a,b,c a b c */
     int m = 0;
     for (int i = 0; i < s->n; i++) {
@@ -239,7 +267,7 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
         }
         tmp[t] = '\0';
         rvg_lookup lk;
-        if (fits && rvg_lex_lookup(x, tmp, &lk) && x->e[lk.idx[0]].cls == RVG_CLASS_NONE) {
+        if (fits && rvg_lex_lookup_spelled(x, tmp, &lk)) {
           char *w = out;
           memcpy(out, tmp, t + 1);
           out += t + 1;
@@ -256,12 +284,16 @@ int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
     } else if (s->n) {
       char *w = out;
       *out++ = '.'; *out++ = '\0';
-      if (push_word(s, &words, &cap, w) < 0) return -1;
+      if (push_word(s, w) < 0) return -1;
     }
   }
-  s->word = words;
-  s->lk = calloc((size_t)(s->n ? s->n : 1), sizeof(rvg_lookup));
-  if (!s->lk) return -1;
+  if (s->lkcap < s->n || !s->lk) {
+    int nc = s->n > 16 ? s->n : 16;
+    rvg_lookup *nl = realloc(s->lk, sizeof(rvg_lookup) * (size_t)nc);
+    if (!nl) return -1;
+    s->lk = nl;
+    s->lkcap = nc;
+  }
   for (int i = 0; i < s->n; i++) rvg_lex_lookup(x, s->word[i], &s->lk[i]);
   return 0;
 }
@@ -319,66 +351,122 @@ int rvg_parse_steps(const rvg_event *ev, const rvg_event ***out)
   return n;
 }
 
-/* A path's trace in the reference format, written to F piece by piece:
-** "PROD:word " for a production that took a word, "PROD:" for one that
-** did not, "storeRel:"/"restoreRel:" for the relative-clause register.
-** The space after a word is written only when another piece follows, so
-** the trace has no trailing space and needs no buffer of any size. */
-static void trace_write(const rvg_parser *p, const rvg_sentence *s,
-                        const rvg_event *ev, FILE *f)
+char *rvg_buf_room(rvg_buf *out, size_t more)
 {
-  const rvg_event **st;
-  int n = rvg_parse_steps(ev, &st), space = 0;
-  if (n < 0) return;
-  for (int i = 0; i < n; i++) {
-    const rvg_event *e = st[i];
+  if (more > (size_t)-1 / 2 - out->n) return NULL;
+  if (out->cap - out->n < more) {
+    size_t cap = out->cap ? out->cap : 4096;
+    while (cap - out->n < more) cap *= 2;
+    char *nb = realloc(out->b, cap);
+    if (!nb) return NULL;
+    out->b = nb;
+    out->cap = cap;
+  }
+  return out->b + out->n;
+}
+
+/* Is this event a piece of the trace that ends with a word? */
+static int word_piece(const rvg_event *e)
+{
+  return e->kind == RVG_EV_FIRE && e->word >= 0;
+}
+
+/* Append a path's trace in the reference format: "PROD:word " for a
+** production that took a word, "PROD:" for one that did not,
+** "storeRel:"/"restoreRel:" for the relative-clause register, and no
+** space after the last piece.  Each event knows the trace's length up to
+** it (tlen, which counts the space after every word), so the line is
+** sized at once and filled from its end, walking the path backwards: no
+** list of steps, no second pass. */
+static int trace_append(const rvg_parser *p, const rvg_sentence *s,
+                        const rvg_event *ev, rvg_buf *out)
+{
+  const rvg_event *last = ev;
+  while (last && last->kind == RVG_EV_OPEN) last = last->prev;
+  size_t len = ev->tlen - (last && word_piece(last) ? 1 : 0);
+  char *b = rvg_buf_room(out, len);
+  if (!b) return -1;
+  size_t at = len;
+  int follows = 0;                   /* a piece is written after this one */
+  for (const rvg_event *e = ev; e && e->kind != RVG_EV_START; e = e->prev) {
     const char *piece = e->kind == RVG_EV_STORE ? "storeRel:"
                       : e->kind == RVG_EV_RESTORE ? "restoreRel:" : NULL;
-    if (piece == NULL && e->kind != RVG_EV_FIRE) continue;
-    if (space) fputc(' ', f);
-    space = 0;
-    if (piece) { fputs(piece, f); continue; }
-    fputs(p->g->prod[e->prod].name, f);
-    fputc(':', f);
-    if (e->word >= 0) { fputs(s->word[e->word], f); space = 1; }
+    size_t k;
+    if (piece) {
+      k = strlen(piece);
+      memcpy(b + (at -= k), piece, k);
+    } else if (e->kind == RVG_EV_FIRE) {
+      if (e->word >= 0) {
+        if (follows) b[--at] = ' ';
+        k = strlen(s->word[e->word]);
+        memcpy(b + (at -= k), s->word[e->word], k);
+      }
+      b[--at] = ':';
+      k = strlen(p->g->prod[e->prod].name);
+      memcpy(b + (at -= k), p->g->prod[e->prod].name, k);
+    } else continue;
+    follows = 1;
   }
-  free(st);
+  out->n += len;
+  return 0;
+}
+
+/* Append a NUL-terminated string. */
+static int put(rvg_buf *out, const char *t)
+{
+  size_t k = strlen(t);
+  char *b = rvg_buf_room(out, k);
+  if (!b) return -1;
+  memcpy(b, t, k);
+  out->n += k;
+  return 0;
+}
+
+int rvg_parse_append(const rvg_parser *p, const rvg_sentence *s, rvg_buf *out)
+{
+  size_t n0 = out->n;
+  int rc;
+  switch (p->status) {
+    case RVG_OK:
+      rc = put(out, "parse succeeds: ") < 0 || trace_append(p, s, p->path, out) < 0 ? -1 : 0;
+      break;
+    case RVG_UNKNOWN:
+      rc = put(out, s->word[p->unknown]) < 0 || put(out, " is not in lexicon") < 0 ? -1 : 0;
+      break;
+    case RVG_ENDFAIL:
+      rc = put(out, "parse reaches end of sentence but fails to match final state");
+      break;
+    case RVG_NOMEM:
+      rc = put(out, "out of memory");
+      break;
+    default:
+      rc = put(out, "Parse fails at: ") < 0 || trace_append(p, s, p->furthest, out) < 0 ? -1 : 0;
+      break;
+  }
+  if (rc < 0) out->n = n0;
+  return rc;
 }
 
 void rvg_parse_write(const rvg_parser *p, const rvg_sentence *s, FILE *f)
 {
-  switch (p->status) {
-    case RVG_OK:
-      fputs("parse succeeds: ", f);
-      trace_write(p, s, p->path, f);
-      break;
-    case RVG_UNKNOWN:
-      fprintf(f, "%s is not in lexicon", s->word[p->unknown]);
-      break;
-    case RVG_ENDFAIL:
-      fputs("parse reaches end of sentence but fails to match final state", f);
-      break;
-    case RVG_NOMEM:
-      fputs("out of memory", f);
-      break;
-    default:
-      fputs("Parse fails at: ", f);
-      trace_write(p, s, p->furthest, f);
-      break;
-  }
+  rvg_buf out = { NULL, 0, 0 };
+  if (rvg_parse_append(p, s, &out) < 0) fputs("out of memory", f);
+  else fwrite(out.b, 1, out.n, f);
+  free(out.b);
 }
 
 size_t rvg_parse_result(const rvg_parser *p, const rvg_sentence *s, char *buf,
                         size_t size)
 {
-  char *all = NULL;
-  size_t n = 0;
-  FILE *f = open_memstream(&all, &n);
-  if (f) { rvg_parse_write(p, s, f); if (fclose(f) != 0) { free(all); all = NULL; } }
-  if (all == NULL) { snprintf(buf, size, "out of memory"); return 0; }
-  if (size) snprintf(buf, size, "%s", all);
-  free(all);
-  return n;
+  rvg_buf out = { NULL, 0, 0 };
+  if (rvg_parse_append(p, s, &out) < 0) { snprintf(buf, size, "out of memory"); return 0; }
+  if (size) {
+    size_t k = out.n < size ? out.n : size - 1;
+    if (k) memcpy(buf, out.b, k);
+    buf[k] = '\0';
+  }
+  free(out.b);
+  return out.n;
 }
 
 /* -------------------------------------------------------- shared helpers */

@@ -13,6 +13,9 @@ typedef struct rvg_sentence {
   char **word;                       /* tokens, lower-cased */
   rvg_lookup *lk;                    /* lookup of each token */
   char *buf;                         /* storage for the words */
+  size_t bufcap;                     /* buf's size */
+  int wcap;                          /* word's size */
+  int lkcap;                         /* lk's size */
 } rvg_sentence;
 
 /* Split a line the reference's way (lower-case, a space before the first
@@ -20,7 +23,22 @@ typedef struct rvg_sentence {
 ** robot way (punctuation split off, coordinates and multiword spellings
 ** joined, a final '.' supplied).  Returns 0, or -1 when out of memory. */
 int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line);
+/* The same into s's own memory, kept from its last split (s zeroed, or
+** split before): a filter that splits line after line allocates only
+** when a line is longer than any before.  rvg_sentence_free still frees. */
+int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line);
 void rvg_sentence_free(rvg_sentence *s);
+
+/* A growing byte buffer: result lines are appended to it, of any length. */
+typedef struct rvg_buf {
+  char *b;                           /* the bytes (not NUL-terminated) */
+  size_t n;                          /* how many */
+  size_t cap;                        /* b's size */
+} rvg_buf;
+
+/* Room for more bytes after out->n; a pointer to them, or NULL when out
+** of memory. */
+char *rvg_buf_room(rvg_buf *out, size_t more);
 
 enum rvg_ev_kind {
   RVG_EV_START,                      /* the empty trace */
@@ -81,7 +99,10 @@ void rvg_parse_free(rvg_parser *p);
 /* Parse one sentence; returns p->status. */
 int rvg_parse_run(rvg_parser *p, const rvg_sentence *s);
 /* The result line the reference prints (its trace with no trailing
-** space, no newline), written to f whole, however long. */
+** space, no newline), appended to out whole, however long; 0, or -1 when
+** out of memory (out unchanged). */
+int rvg_parse_append(const rvg_parser *p, const rvg_sentence *s, rvg_buf *out);
+/* The same line written to f. */
 void rvg_parse_write(const rvg_parser *p, const rvg_sentence *s, FILE *f);
 /* The same line into buf (cut to size - 1 bytes); returns its whole
 ** length, so that a caller can tell a cut line (>= size) from a whole one. */

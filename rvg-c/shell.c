@@ -59,17 +59,32 @@ static int rvg_shell_load(const rvg_options *o, rvg_grammar **g, rvg_lexicon **x
 }
 
 /* Standard input read a block at a time, so that the filter knows when
-** it has no line left in hand: it flushes its answers only then, before a
-** read that may block.  A file or a fast pipe gets one write per block of
-** answers; a program that writes one sentence and waits gets its answer
-** at once. */
+** it has no line left in hand: it writes its answers only then, before a
+** read that may block, or when 64 KB of them are waiting.  A file or a
+** fast pipe gets one write per 64 KB of answers; a program that writes
+** one sentence and waits (or a person at a terminal, whose reads end at
+** each line) gets its answer at once.  The answers are built in one
+** growing buffer (rvg_parse_append), a line of any length whole. */
 typedef struct line_reader {
   char *buf;        /* the bytes read and not yet handed out */
   size_t len;       /* bytes in buf */
   size_t start;     /* the first byte not handed out */
   size_t cap;       /* buf's size */
   int eof;          /* read() said end of input (or failed) */
+  rvg_buf *out;     /* answers not yet written */
 } line_reader;
+
+#define OUT_FLUSH 65536              /* answers waiting that get written */
+
+/* Write the waiting answers to stdout; 0, or -1 if that failed. */
+static int out_flush(rvg_buf *out)
+{
+  int rc = 0;
+  if (out->n && fwrite(out->b, 1, out->n, stdout) != out->n) rc = -1;
+  out->n = 0;
+  if (fflush(stdout) != 0) rc = -1;
+  return rc;
+}
 
 /* The next line (its newline replaced by NUL), or NULL at the end. */
 static char *next_line(line_reader *r, size_t *n)
@@ -97,7 +112,7 @@ static char *next_line(line_reader *r, size_t *n)
       r->buf = b;
       r->cap = cap;
     }
-    fflush(stdout);                   /* the read may block: answer first */
+    out_flush(r->out);                /* the read may block: answer first */
     ssize_t got = read(STDIN_FILENO, r->buf + r->len, r->cap - r->len - 1);
     if (got <= 0) r->eof = 1; else r->len += (size_t)got;
   }
@@ -111,7 +126,10 @@ int rvg_shell_syntax(const rvg_options *o)
   rvg_parser p;
   if (rvg_parse_init(&p, g, x, o->strategy) < 0) { fprintf(stderr, "rvg: out of memory\n"); return 1; }
   if (o->trace) p.trace = stdout;
-  line_reader in = { NULL, 0, 0, 0, 0 };
+  rvg_buf out = { NULL, 0, 0 };
+  line_reader in = { NULL, 0, 0, 0, 0, &out };
+  rvg_sentence s;
+  memset(&s, 0, sizeof s);
   char *line;
   size_t len;
   int rc = 0;
@@ -119,15 +137,23 @@ int rvg_shell_syntax(const rvg_options *o)
     if (strchr(line, '%')) continue;          /* comment lines, as in sentin.* */
     ssize_t n = chomp(line, (ssize_t)len);
     if (strspn(line, " \t") == (size_t)n) continue;
-    rvg_sentence s;
-    if (rvg_sentence_split(&s, x, line) < 0) { fprintf(stderr, "rvg: out of memory\n"); rc = 1; break; }
+    if (rvg_sentence_resplit(&s, x, line) < 0) { fprintf(stderr, "rvg: out of memory\n"); rc = 1; break; }
     rvg_parse_run(&p, &s);
-    rvg_parse_write(&p, &s, stdout);
-    putchar('\n');
-    rvg_sentence_free(&s);
+    char *nl;
+    if (rvg_parse_append(&p, &s, &out) < 0 || !(nl = rvg_buf_room(&out, 1))) {
+      fprintf(stderr, "rvg: out of memory\n");
+      rc = 1;
+      break;
+    }
+    *nl = '\n';
+    out.n++;
+    /* --trace writes to stdout as the parse goes: each answer after it */
+    if ((o->trace || out.n >= OUT_FLUSH) && out_flush(&out) < 0) break;
   }
-  if (fflush(stdout) != 0) { fprintf(stderr, "rvg: cannot write the results\n"); rc = 1; }
+  if (out_flush(&out) < 0 || ferror(stdout)) { fprintf(stderr, "rvg: cannot write the results\n"); rc = 1; }
+  free(out.b);
   free(in.buf);
+  rvg_sentence_free(&s);
   rvg_parse_free(&p);
   rvg_lex_free(x);
   rvg_syn_free(g);
