@@ -41,13 +41,6 @@ static void lower(char *t)
   for (; *t; t++) *t = (char)tolower((unsigned char)*t);
 }
 
-static unsigned hash_str(const char *t)
-{
-  unsigned h = 2166136261u;
-  for (; *t; t++) h = (h ^ (unsigned char)*t) * 16777619u;
-  return h;
-}
-
 /* The length of a multiword spelling's first word ("on" of "on_top_of"). */
 static size_t first_word_len(const char *s)
 {
@@ -57,55 +50,59 @@ static size_t first_word_len(const char *s)
 
 static unsigned hash_n(const char *t, size_t n)
 {
-  unsigned h = 2166136261u;
-  for (size_t i = 0; i < n; i++) h = (h ^ (unsigned char)t[i]) * 16777619u;
-  return h;
+  unsigned h = 5381;                 /* a shift and an add a byte, then mixed */
+  for (size_t i = 0; i < n; i++) h = (h << 5) + h + (unsigned char)t[i];
+  h ^= h >> 16;
+  h *= 0x45d9f3bu;
+  return h ^ (h >> 16);
 }
 
-/* The slot of the first word w (n bytes): holding it, or free. */
-static int mw_slot(const rvg_lexicon *x, const char *w, size_t n)
+/* The slot of key w (n bytes, hash h): holding it, or the free one
+** where it would go. */
+static int slot_of(const rvg_lexicon *x, const char *w, size_t n, unsigned h)
 {
-  unsigned k = hash_n(w, n) & (unsigned)(x->mwsize - 1);
-  while (x->mwhash[k] >= 0) {
-    const char *s = x->e[x->mwhash[k]].spelling;
-    if (first_word_len(s) == n && strncmp(s, w, n) == 0) break;
-    k = (k + 1) & (unsigned)(x->mwsize - 1);
-  }
+  unsigned mask = (unsigned)x->wsize - 1, k = h & mask;
+  const rvg_wslot *t = x->word;
+  while (t[k].key && !(t[k].hash == h && t[k].len == n && memcmp(t[k].key, w, n) == 0))
+    k = (k + 1) & mask;
   return (int)k;
 }
 
-static int mw_note(rvg_lexicon *x, const char *spelling, int entry, int words)
+/* The slot of key w, made if it is not there. */
+static rvg_wslot *slot_add(rvg_lexicon *x, const char *w, size_t n)
 {
-  int k = mw_slot(x, spelling, first_word_len(spelling));
-  if (x->mwhash[k] < 0 || x->mwlen[k] < words) { x->mwhash[k] = entry; x->mwlen[k] = words; }
-  return 0;
+  unsigned h = hash_n(w, n);
+  rvg_wslot *t = &x->word[slot_of(x, w, n, h)];
+  if (!t->key) { t->key = w; t->len = (unsigned)n; t->hash = h; t->first = -1; t->mwords = 0; }
+  return t;
+}
+
+int rvg_lex_probe(const rvg_lexicon *x, const char *word, size_t n)
+{
+  if (!x->word) return -1;
+  int k = slot_of(x, word, n, hash_n(word, n));
+  return x->word[k].key ? k : -1;
 }
 
 int rvg_lex_multi_words(const rvg_lexicon *x, const char *word)
 {
-  if (!x->mwhash || !word[0]) return 0;
-  int k = mw_slot(x, word, strlen(word));
-  return x->mwhash[k] >= 0 ? x->mwlen[k] : 0;
+  int k = word[0] ? rvg_lex_probe(x, word, strlen(word)) : -1;
+  return k >= 0 ? x->word[k].mwords : 0;
 }
 
 int rvg_lex_rehash(rvg_lexicon *x)
 {
-  int size = 64;
-  while (size < 2 * x->n + 1) size *= 2;
-  int *h = malloc(sizeof(int) * (size_t)size);
-  if (!h) return -1;
-  for (int i = 0; i < size; i++) h[i] = -1;
-  free(x->hash);
-  x->hash = h;
-  x->hsize = size;
+  int keys = 0, size = 64;            /* at most a spelling and a first word each */
+  for (int i = 0; i < x->n; i++)
+    if (x->e[i].cls == RVG_CLASS_NONE) keys += 1 + (strchr(x->e[i].spelling + 1, '_') != NULL);
+  while (size < 2 * keys + 1) size *= 2;
+  rvg_wslot *t = calloc((size_t)size, sizeof *t);
+  if (!t) return -1;
+  free(x->word);
+  x->word = t;
+  x->wsize = size;
   x->maxwords = 1;
   memset(x->ncls, 0, sizeof x->ncls);
-  free(x->mwhash); free(x->mwlen);
-  x->mwsize = size;
-  x->mwhash = malloc(sizeof(int) * (size_t)size);
-  x->mwlen = malloc(sizeof(int) * (size_t)size);
-  if (!x->mwhash || !x->mwlen) return -1;
-  for (int i = 0; i < size; i++) x->mwhash[i] = -1;
   for (int i = 0; i < x->n; i++) {
     rvg_entry *e = &x->e[i];
     e->next = -1;
@@ -117,13 +114,14 @@ int rvg_lex_rehash(rvg_lexicon *x)
     int words = 1;
     for (const char *c = e->spelling; *c; c++) if (*c == '_' && c != e->spelling && c[1]) words++;
     if (words > x->maxwords) x->maxwords = words;
-    if (words > 1 && mw_note(x, e->spelling, i, words) < 0) return -1;
-    unsigned k = hash_str(e->spelling) & (unsigned)(size - 1);
-    while (h[k] >= 0 && strcmp(x->e[h[k]].spelling, e->spelling) != 0)
-      k = (k + 1) & (unsigned)(size - 1);
-    if (h[k] < 0) h[k] = i;
+    if (words > 1) {
+      rvg_wslot *f = slot_add(x, e->spelling, first_word_len(e->spelling));
+      if (f->mwords < words) f->mwords = words;
+    }
+    rvg_wslot *w = slot_add(x, e->spelling, strlen(e->spelling));
+    if (w->first < 0) w->first = i;
     else {                            /* append to the same-spelling chain */
-      int j = h[k];
+      int j = w->first;
       while (x->e[j].next >= 0) j = x->e[j].next;
       x->e[j].next = i;
     }
@@ -131,15 +129,11 @@ int rvg_lex_rehash(rvg_lexicon *x)
   return 0;
 }
 
-static int find_first(const rvg_lexicon *x, const char *word)
+/* The first entry spelled w (n bytes), or -1. */
+static int find_first(const rvg_lexicon *x, const char *w, size_t n)
 {
-  if (!x->hash) return -1;
-  unsigned k = hash_str(word) & (unsigned)(x->hsize - 1);
-  while (x->hash[k] >= 0) {
-    if (strcmp(x->e[x->hash[k]].spelling, word) == 0) return x->hash[k];
-    k = (k + 1) & (unsigned)(x->hsize - 1);
-  }
-  return -1;
+  int k = rvg_lex_probe(x, w, n);
+  return k >= 0 ? x->word[k].first : -1;
 }
 
 static int find_macro(const rvg_lexicon *x, const char *name)
@@ -387,13 +381,12 @@ void rvg_lex_free(rvg_lexicon *x)
     free(e->attr); free(e->lead);
   }
   free(x->e);
-  free(x->mwhash); free(x->mwlen);
   free(x->head); free(x->mlead); free(x->elead); free(x->tail);
   for (int i = 0; i < x->nsem; i++) free(x->sem[i]);
   free(x->sem);
   for (int i = 0; i < x->nmacro; i++) { free(x->macro[i]); free(x->mbody[i]); }
   free(x->macro); free(x->mbody); free(x->mlen);
-  free(x->hash);
+  free(x->word);
   free(x);
 }
 
@@ -404,12 +397,12 @@ const char *rvg_lex_attr(const rvg_entry *e, const char *key)
   return NULL;
 }
 
-/* Collect the entries of spelling w that allow morphology flag m (0 =
-** exact); returns how many were added. */
-static int collect(const rvg_lexicon *x, const char *w, int m, rvg_lookup *out)
+/* Collect the entries from first on (a same-spelling chain) that allow
+** morphology flag m (0 = exact); returns how many were added. */
+static int collect(const rvg_lexicon *x, int first, int m, rvg_lookup *out)
 {
   int added = 0;
-  for (int i = find_first(x, w); i >= 0 && out->n < 16; i = x->e[i].next)
+  for (int i = first; i >= 0 && out->n < 16; i = x->e[i].next)
     if (m == 0 || (x->e[i].morph & m)) { out->idx[out->n++] = i; added++; }
   return added;
 }
@@ -464,65 +457,83 @@ static int is_file_word(const char *w)
   return sep && alnum;
 }
 
-/* Try stem = word minus cut chars plus add, for flag m. */
-static int try_stem(const rvg_lexicon *x, const char *w, size_t cut,
+/* Try stem = word (n bytes) minus cut chars plus add, for flag m. */
+static int try_stem(const rvg_lexicon *x, const char *w, size_t n, size_t cut,
                     const char *add, int m, const char *suffix, rvg_lookup *out)
 {
-  size_t n = strlen(w);
   char stem[64];
-  if (n <= cut + 1 || n - cut + strlen(add) >= sizeof stem) return 0;
+  size_t k = strlen(add);
+  if (n <= cut + 1 || n - cut + k >= sizeof stem) return 0;
   memcpy(stem, w, n - cut);
-  strcpy(stem + (n - cut), add);
-  if (!collect(x, stem, m, out)) return 0;
-  snprintf(out->stem, sizeof out->stem, "%s", stem);
+  memcpy(stem + (n - cut), add, k + 1);
+  if (!collect(x, find_first(x, stem, n - cut + k), m, out)) return 0;
+  memcpy(out->stem, stem, n - cut + k + 1);
   snprintf(out->suffix, sizeof out->suffix, "%s", suffix);
   return 1;
 }
 
-static int ends(const char *w, const char *suf)
+/* Does w (n bytes) end in suf, with something before it? */
+static int ends(const char *w, size_t n, const char *suf)
 {
-  size_t n = strlen(w), k = strlen(suf);
-  return n > k && strcmp(w + (n - k), suf) == 0;
+  size_t k = strlen(suf);
+  return n > k && memcmp(w + (n - k), suf, k) == 0;
 }
 
-int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, rvg_lookup *out)
+/* Spelled entries of word (n bytes) whose exact spelling starts the
+** chain first (-1: none): exact, else through morphology. */
+static int lookup_spelled(const rvg_lexicon *x, const char *word, size_t n, int first,
+                          rvg_lookup *out)
 {
-  size_t n = strlen(word), k = n < sizeof out->stem ? n : sizeof out->stem - 1;
+  size_t k = n < sizeof out->stem ? n : sizeof out->stem - 1;
   out->n = 0;
   out->suffix[0] = '\0';
   memcpy(out->stem, word, k);
   out->stem[k] = '\0';
-  if (collect(x, word, 0, out)) return out->n;
+  if (collect(x, first, 0, out)) return out->n;
   const int N = RVG_MORPH_NOUN, V = RVG_MORPH_VERB, NV = N | V;
-  if (ends(word, "ies") && try_stem(x, word, 3, "y", NV, "s", out)) return out->n;
-  if (ends(word, "es") && try_stem(x, word, 2, "", NV, "s", out)) return out->n;
-  if (ends(word, "s") && !ends(word, "ss") && try_stem(x, word, 1, "", NV, "s", out)) return out->n;
-  if (ends(word, "ing")) {
-    if (try_stem(x, word, 3, "", V, "ing", out) || try_stem(x, word, 3, "e", V, "ing", out))
+  const char *w = word;
+  if (ends(w, n, "ies") && try_stem(x, w, n, 3, "y", NV, "s", out)) return out->n;
+  if (ends(w, n, "es") && try_stem(x, w, n, 2, "", NV, "s", out)) return out->n;
+  if (ends(w, n, "s") && !ends(w, n, "ss") && try_stem(x, w, n, 1, "", NV, "s", out)) return out->n;
+  if (ends(w, n, "ing")) {
+    if (try_stem(x, w, n, 3, "", V, "ing", out) || try_stem(x, w, n, 3, "e", V, "ing", out))
       return out->n;
-    if (n > 5 && word[n - 4] == word[n - 5] && try_stem(x, word, 4, "", V, "ing", out)) return out->n;
+    if (n > 5 && w[n - 4] == w[n - 5] && try_stem(x, w, n, 4, "", V, "ing", out)) return out->n;
   }
-  if (ends(word, "ed")) {
-    if (try_stem(x, word, 2, "", V, "ed", out) || try_stem(x, word, 1, "", V, "ed", out))
+  if (ends(w, n, "ed")) {
+    if (try_stem(x, w, n, 2, "", V, "ed", out) || try_stem(x, w, n, 1, "", V, "ed", out))
       return out->n;
-    if (ends(word, "ied") && try_stem(x, word, 3, "y", V, "ed", out)) return out->n;
-    if (n > 4 && word[n - 3] == word[n - 4] && try_stem(x, word, 3, "", V, "ed", out)) return out->n;
+    if (ends(w, n, "ied") && try_stem(x, w, n, 3, "y", V, "ed", out)) return out->n;
+    if (n > 4 && w[n - 3] == w[n - 4] && try_stem(x, w, n, 3, "", V, "ed", out)) return out->n;
   }
   return 0;
 }
 
-int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
+int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, size_t n,
+                           rvg_lookup *out)
 {
-  if (rvg_lex_lookup_spelled(x, word, out)) return out->n;
+  return lookup_spelled(x, word, n, find_first(x, word, n), out);
+}
+
+int rvg_lex_lookup_slot(const rvg_lexicon *x, const char *word, size_t n,
+                        int slot, rvg_lookup *out)
+{
+  if (lookup_spelled(x, word, n, slot >= 0 ? x->word[slot].first : -1, out)) return out->n;
   int cls = word[0] == '[' ? RVG_CLASS_COORD : is_number(word) ? RVG_CLASS_NUMBER
           : is_name_word(word) ? RVG_CLASS_NAME : is_file_word(word) ? RVG_CLASS_FILE
           : is_new_word(word) ? RVG_CLASS_NEW : RVG_CLASS_NONE;
   if (cls != RVG_CLASS_NONE)
     for (int k = 0; k < x->ncls[cls] && out->n < 16; k++) out->idx[out->n++] = x->clsent[cls][k];
   if (cls == RVG_CLASS_NAME && out->n && (word[0] == '\'' || word[0] == '"')) {
-    snprintf(out->stem, sizeof out->stem, "%.*s", (int)(strlen(word) - 2), word + 1);
+    snprintf(out->stem, sizeof out->stem, "%.*s", (int)(n - 2), word + 1);
   }
   return out->n;
+}
+
+int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
+{
+  size_t n = strlen(word);
+  return rvg_lex_lookup_slot(x, word, n, rvg_lex_probe(x, word, n), out);
 }
 
 static void write_sem(FILE *f, const rvg_lexicon *x, const rvg_word *v)

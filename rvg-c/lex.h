@@ -42,6 +42,19 @@ typedef struct rvg_entry {
   char *lead;                        /* comment lines before it, or NULL */
 } rvg_entry;
 
+/* One slot of the word table: a key is a spelling, or the first word of
+** a multiword spelling ("on" of "on_top_of"), or both; one probe answers
+** both questions the tokenizer asks of a token. */
+typedef struct rvg_wslot {
+  const char *key;                   /* the key (in an entry's spelling), or
+                                        NULL: a free slot */
+  unsigned len;                      /* its length */
+  unsigned hash;                     /* its hash */
+  int first;                         /* the first entry spelled key, or -1 */
+  int mwords;                        /* most words of a multiword spelling
+                                        starting with key (0: none) */
+} rvg_wslot;
+
 typedef struct rvg_lexicon {
   const rvg_grammar *g;              /* grammar the indices refer to */
   rvg_entry *e;                      /* entries in file order */
@@ -53,17 +66,12 @@ typedef struct rvg_lexicon {
   char **macro;                      /* their names */
   int **mbody;                       /* their production lists */
   int *mlen;                         /* their lengths */
-  int *hash;                         /* open-addressing table of entry idx */
-  int hsize;                         /* its size (power of two) */
+  struct rvg_wslot *word;            /* the word table (open addressing) */
+  int wsize;                         /* its slots (power of two) */
   int clsent[RVG_NCLASS][16];        /* the entries of each token class */
   int ncls[RVG_NCLASS];              /* how many (file order, at most 16) */
   int extended;                      /* uses any extension: robot tokenizer */
   int maxwords;                      /* longest multiword spelling */
-  int *mwhash;                       /* open addressing on a multiword's first
-                                        word: the entry of the longest spelling
-                                        that starts with it, or -1 */
-  int *mwlen;                        /* that spelling's words, per slot */
-  int mwsize;                        /* slots (power of two) */
   char *head;                        /* comments before the first line */
   char *mlead;                       /* comments before macros_cat */
   char *elead;                       /* comments before entries */
@@ -91,14 +99,22 @@ typedef struct rvg_lookup {
 /* Look up a word (lower-case); classes are tried after spellings and
 ** morphology.  Returns the number of entries found. */
 int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out);
-/* The same without the token classes: only entries that spell the word,
-** exactly or as a stem with an inflection.  (A multiword join asks only
-** this: a class never makes one.) */
-int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, rvg_lookup *out);
+/* The same for a word of n bytes, without the token classes: only the
+** entries that spell it, exactly or as a stem with an inflection.  (A
+** multiword join asks only this: a class never makes one.) */
+int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, size_t n,
+                           rvg_lookup *out);
 /* The most words a multiword spelling starting with `word` has (0: no
 ** multiword spelling starts with it), so the tokenizer tries only joins
 ** that can match. */
 int rvg_lex_multi_words(const rvg_lexicon *x, const char *word);
+/* Both at once for a word of n bytes, with one probe: its word-table
+** slot (-1: neither a spelling nor a multiword's first word), for
+** rvg_lex_lookup_slot. */
+int rvg_lex_probe(const rvg_lexicon *x, const char *word, size_t n);
+/* rvg_lex_lookup of a word of n bytes that rvg_lex_probe gave slot. */
+int rvg_lex_lookup_slot(const rvg_lexicon *x, const char *word, size_t n,
+                        int slot, rvg_lookup *out);
 /* Up to max known spellings closest to an unknown word (edit distance at
 ** most 2, nearest first; multiword spellings with spaces), into out;
 ** returns how many. */

@@ -100,15 +100,18 @@ static void arena_free(rvg_arena *a)
 
 /* ------------------------------------------------------------- sentences */
 
-static int push_word(rvg_sentence *s, char *w)
+static int push_word(rvg_sentence *s, char *w, size_t len)
 {
   if (s->n + 1 >= s->wcap) {
     int nc = s->wcap ? s->wcap * 2 : 16;
     char **nw = realloc(s->word, sizeof(char *) * (size_t)nc);
-    if (!nw) return -1;
-    s->word = nw;
+    if (nw) s->word = nw;
+    int *nl = nw ? realloc(s->len, sizeof(int) * (size_t)nc) : NULL;
+    if (nl) s->len = nl;
+    if (!nw || !nl) return -1;
     s->wcap = nc;
   }
+  s->len[s->n] = (int)len;
   s->word[s->n++] = w;
   return 0;
 }
@@ -133,8 +136,14 @@ static size_t file_len(const rvg_lexicon *x, const char *c)
 {
   size_t n = 0, dot = 0;
   int slash = 0, alnum = 0;
-  if (!(isalpha((unsigned char)*c) || strchr("_/.~", *c))) return 0;
-  while (c[n] && (isalnum((unsigned char)c[n]) || strchr("_./~+-", c[n]))) n++;
+  if (!(isalpha((unsigned char)*c) || *c == '_' || *c == '/' || *c == '.' || *c == '~')) return 0;
+  int sep = 0;
+  for (;; n++) {                     /* the run; most words have no '.' or '/' */
+    unsigned char ch = (unsigned char)c[n];
+    if (ch == '.' || ch == '/') sep = 1;
+    else if (!isalnum(ch) && ch != '_' && ch != '~' && ch != '+' && ch != '-') break;
+  }
+  if (!sep) return 0;
   while (n && c[n - 1] == '.') n--;
   for (size_t i = 0; i < n; i++) {
     if (c[i] == '/') slash = 1, dot = 0;
@@ -154,6 +163,18 @@ static size_t file_len(const rvg_lexicon *x, const char *c)
   ext[k] = '\0';
   if (rvg_lex_lookup(x, ext, &lk) && x->e[lk.idx[0]].cls == RVG_CLASS_NONE) return 0;
   return n;
+}
+
+/* Room in s->lk for a lookup of every token, and one more. */
+static int grow_lookups(rvg_sentence *s)
+{
+  if (s->lkcap > s->n && s->lk) return 0;
+  int nc = s->n + 1 > 16 ? s->n + 1 : 16;
+  rvg_lookup *nl = realloc(s->lk, sizeof(rvg_lookup) * (size_t)nc);
+  if (!nl) return -1;
+  s->lk = nl;
+  s->lkcap = nc;
+  return 0;
 }
 
 int rvg_sentence_split(rvg_sentence *s, const rvg_lexicon *x, const char *line)
@@ -193,8 +214,9 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
       if (!*c) break;
       char *w = out;
       while (*c && !isspace((unsigned char)*c)) *out++ = *c++;
-      *out++ = '\0';
-      if (push_word(s, w) < 0) return -1;
+      *out = '\0';
+      if (push_word(s, w, (size_t)(out - w)) < 0) return -1;
+      out++;
     }
   } else {                            /* the robot tokenizer */
     const char *c = line;
@@ -226,10 +248,12 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
         *out++ = ch == '!' ? '.' : (char)ch;
         c++;
       }
-      *out++ = '\0';
-      if (push_word(s, w) < 0) return -1;
+      *out = '\0';
+      if (push_word(s, w, (size_t)(out - w)) < 0) return -1;
+      out++;
     }
     char **words = s->word;
+    int *wlen = s->len;
     /* join coordinates: [a,b,c] (a,b,c) a,b,c a b c */
     int m = 0;
     for (int i = 0; i < s->n; i++) {
@@ -245,62 +269,78 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
       if (ok) {
         if (open) j++;
         char *w = out;
-        out += sprintf(out, "[%s,%s,%s]", num[0], num[1], num[2]) + 1;
+        *out++ = '[';
+        for (int q = 0; q < 3; q++) {
+          size_t l = strlen(num[q]);
+          memcpy(out, num[q], l);
+          out += l;
+          *out++ = q < 2 ? ',' : ']';
+        }
+        *out = '\0';
+        wlen[m] = (int)(out - w);
+        out++;
         words[m++] = w;
         i = j - 1;
-      } else words[m++] = words[i];
+      } else { wlen[m] = wlen[i]; words[m++] = words[i]; }
     }
     s->n = m;
-    /* join multiword spellings (longest first) */
+    /* join multiword spellings (longest first), looking each token up
+    ** as it is settled: one probe of the word table says both whether a
+    ** multiword spelling starts with the token and what spells it */
+    if (grow_lookups(s) < 0) return -1;
     m = 0;
     for (int i = 0; i < s->n; i++) {
-      int joined = 0;
-      for (int k = rvg_lex_multi_words(x, words[i]); k >= 2 && !joined; k--) {
+      size_t wl = (size_t)wlen[i];
+      int slot = rvg_lex_probe(x, words[i], wl), joined = 0;
+      for (int k = slot >= 0 ? x->word[slot].mwords : 0; k >= 2 && !joined; k--) {
         if (i + k > s->n) continue;
         char tmp[256];
         size_t t = 0;
         int fits = 1;
         for (int q = 0; q < k && fits; q++) {
-          size_t l = strlen(words[i + q]);
+          size_t l = (size_t)wlen[i + q];
           if (t + l + 2 >= sizeof tmp) fits = 0;
           else { if (q) tmp[t++] = '_'; memcpy(tmp + t, words[i + q], l); t += l; }
         }
         tmp[t] = '\0';
-        rvg_lookup lk;
-        if (fits && rvg_lex_lookup_spelled(x, tmp, &lk)) {
+        if (fits && rvg_lex_lookup_spelled(x, tmp, t, &s->lk[m])) {
           char *w = out;
           memcpy(out, tmp, t + 1);
           out += t + 1;
+          wlen[m] = (int)t;
           words[m++] = w;
           i += k - 1;
           joined = 1;
         }
       }
-      if (!joined) words[m++] = words[i];
+      if (!joined) {
+        rvg_lex_lookup_slot(x, words[i], wl, slot, &s->lk[m]);
+        wlen[m] = (int)wl;
+        words[m++] = words[i];
+      }
     }
     s->n = m;
-    if (s->n && (strcmp(words[s->n - 1], ".") == 0 || strcmp(words[s->n - 1], "?") == 0)) {
+    if (s->n && wlen[s->n - 1] == 1 && (words[s->n - 1][0] == '.' || words[s->n - 1][0] == '?')) {
       /* already ends properly */
     } else if (s->n) {
       char *w = out;
       *out++ = '.'; *out++ = '\0';
-      if (push_word(s, w) < 0) return -1;
+      if (push_word(s, w, 1) < 0) return -1;
+      rvg_lex_lookup(x, w, &s->lk[s->n - 1]);
     }
+    return 0;
   }
-  if (s->lkcap < s->n || !s->lk) {
-    int nc = s->n > 16 ? s->n : 16;
-    rvg_lookup *nl = realloc(s->lk, sizeof(rvg_lookup) * (size_t)nc);
-    if (!nl) return -1;
-    s->lk = nl;
-    s->lkcap = nc;
-  }
-  for (int i = 0; i < s->n; i++) rvg_lex_lookup(x, s->word[i], &s->lk[i]);
+  if (grow_lookups(s) < 0) return -1;
+  for (int i = 0; i < s->n; i++)
+    rvg_lex_lookup_slot(x, s->word[i], (size_t)s->len[i],
+                        rvg_lex_probe(x, s->word[i], (size_t)s->len[i]), &s->lk[i]);
   return 0;
 }
 
 void rvg_sentence_free(rvg_sentence *s)
 {
   free(s->word);
+  free(s->len);
   free(s->lk);
   free(s->buf);
   memset(s, 0, sizeof *s);
@@ -318,8 +358,7 @@ static size_t ev_len(const rvg_parser *p, const rvg_sentence *s, int kind,
     case RVG_EV_STORE: return 9;            /* "storeRel:" */
     case RVG_EV_RESTORE: return 11;         /* "restoreRel:" */
     case RVG_EV_FIRE:
-      return strlen(p->g->prod[prod].name) + 1 +
-             (word >= 0 ? strlen(s->word[word]) + 1 : 0);
+      return (size_t)p->plen[prod] + 1 + (word >= 0 ? (size_t)s->len[word] + 1 : 0);
     default: return 0;
   }
 }
@@ -398,11 +437,11 @@ static int trace_append(const rvg_parser *p, const rvg_sentence *s,
     } else if (e->kind == RVG_EV_FIRE) {
       if (e->word >= 0) {
         if (follows) b[--at] = ' ';
-        k = strlen(s->word[e->word]);
+        k = (size_t)s->len[e->word];
         memcpy(b + (at -= k), s->word[e->word], k);
       }
       b[--at] = ':';
-      k = strlen(p->g->prod[e->prod].name);
+      k = (size_t)p->plen[e->prod];
       memcpy(b + (at -= k), p->g->prod[e->prod].name, k);
     } else continue;
     follows = 1;
@@ -480,13 +519,31 @@ int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
   p->strategy = strategy;
   p->budget = 2000000;
   p->arena = calloc(1, sizeof *p->arena);
-  return p->arena ? 0 : -1;
+  size_t np = g->nprod > 0 ? (size_t)g->nprod : 1;
+  p->plen = malloc(sizeof(int) * np);
+  p->psem = malloc(np);
+  if (!p->arena || !p->plen || !p->psem) { rvg_parse_free(p); return -1; }
+  for (int i = 0; i < g->nprod; i++) {
+    const rvg_prod *q = &g->prod[i];
+    p->plen[i] = (int)strlen(q->name);
+    p->psem[i] = q->lexes != 0;
+    for (int k = 0; k < q->nact && q->act[k].kind != RVG_ACT_LEX; k++)
+      if (q->act[k].kind == RVG_ACT_OPEN) p->psem[i] = 0;
+  }
+  return 0;
 }
 
 void rvg_parse_free(rvg_parser *p)
 {
   if (p->arena) { arena_free(p->arena); free(p->arena); }
+  free(p->plen);
+  free(p->psem);
+  free(p->resume);
   p->arena = NULL;
+  p->plen = NULL;
+  p->psem = NULL;
+  p->resume = NULL;
+  p->capres = 0;
 }
 
 static rvg_word *vdup(rvg_parser *p, const rvg_word *v, int nw)
@@ -501,13 +558,8 @@ static rvg_word *vdup(rvg_parser *p, const rvg_word *v, int nw)
 ** frame before it lexes starts from an all-? frame and always passes. */
 static int sem_ok(const rvg_parser *p, int pr, int en, const rvg_word *fsem)
 {
-  const rvg_prod *q = &p->g->prod[pr];
   const rvg_entry *e = &p->x->e[en];
-  if (!q->lexes || !e->sem || !fsem) return 1;
-  for (int k = 0; k < q->nact; k++) {
-    if (q->act[k].kind == RVG_ACT_OPEN) return 1;
-    if (q->act[k].kind == RVG_ACT_LEX) break;
-  }
+  if (!p->psem[pr] || !e->sem || !fsem) return 1;
   return rvg_vec_match(fsem, e->sem, p->x->snw);
 }
 
@@ -590,7 +642,7 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
   const rvg_grammar *g = p->g;
   int nw = g->nw, nb = g->nbound;
   bstate st, *reg = NULL;
-  int *resume = NULL, nres = 0, capres = 0;
+  int nres = 0;
   rvg_word *stm = vdup(p, g->init, nw);      /* RelClauseReg */
   st.vec = vdup(p, g->init, nw);
   if (!stm || !st.vec) return RVG_NOMEM;
@@ -607,7 +659,7 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
   int first = 1, status = RVG_FAIL;
   while (first || nres > 0) {
     if (!first) {                      /* resume the most recent register */
-      int b = resume[--nres];
+      int b = p->resume[--nres];
       if (copy_state(p, &st, &reg[b]) < 0) { status = RVG_NOMEM; goto done; }
       if (p->trace) fprintf(p->trace, "  backtrack from %s\n", g->bound[b]);
     }
@@ -636,14 +688,14 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
           switch (a->kind) {
             case RVG_ACT_SAVE:
               if (copy_state(p, &reg[a->arg], &st) < 0) { status = RVG_NOMEM; goto done; }
-              if (nres == capres) {
-                int nc = capres ? capres * 2 : 16;
-                int *nr = realloc(resume, sizeof(int) * (size_t)nc);
+              if (nres == p->capres) {    /* kept from sentence to sentence */
+                int nc = p->capres ? p->capres * 2 : 16;
+                int *nr = realloc(p->resume, sizeof(int) * (size_t)nc);
                 if (!nr) { status = RVG_NOMEM; goto done; }
-                resume = nr;
-                capres = nc;
+                p->resume = nr;
+                p->capres = nc;
               }
-              resume[nres++] = a->arg;
+              p->resume[nres++] = a->arg;
               if (p->trace) fprintf(p->trace, "  save:%s\n", g->bound[a->arg]);
               break;
             case RVG_ACT_STOREREL:
@@ -705,7 +757,6 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
     if (st.ev->tlen > p->furthest->tlen) p->furthest = st.ev;
   }
 done:
-  free(resume);
   return status;
 }
 

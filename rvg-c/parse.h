@@ -11,6 +11,7 @@
 typedef struct rvg_sentence {
   int n;                             /* number of tokens */
   char **word;                       /* tokens, lower-cased */
+  int *len;                          /* each token's length */
   rvg_lookup *lk;                    /* lookup of each token */
   char *buf;                         /* storage for the words */
   size_t bufcap;                     /* buf's size */
@@ -83,6 +84,11 @@ typedef struct rvg_parser {
   long budget;                       /* most production tests per sentence */
   FILE *trace;                       /* --trace output, or NULL */
   rvg_arena *arena;                  /* per-sentence memory */
+  int *plen;                         /* each production's name length */
+  unsigned char *psem;               /* each production's semantic test:
+                                        1 if it lexes with no open before */
+  int *resume;                       /* backtracking: registers to resume */
+  int capres;                        /* resume's size */
   /* results of the last rvg_parse_run */
   int status;                        /* enum rvg_status */
   const rvg_event *path;             /* accepted path (RVG_OK) */

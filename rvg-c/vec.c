@@ -3,9 +3,9 @@
 **
 ** This file is the "machine code" of Register Vector Grammar: every
 ** production test is one rvg_vec_match and every state update one
-** rvg_vec_change.  Both are a loop over words of plain AND/OR/NOT, which
-** is what the thesis means by vectors "compared by ternary operators in a
-** very fast bit-wise fashion".  Nothing here allocates or does I/O, so the
+** rvg_vec_change (both inline, in vec.h).  Both are a loop over words of
+** plain AND/OR/NOT, which is what the thesis means by vectors "compared
+** by ternary operators in a very fast bit-wise fashion".  Nothing here allocates or does I/O, so the
 ** parser can run these on vectors it keeps in arenas.
 */
 #include <string.h>
@@ -50,24 +50,6 @@ char rvg_vec_get(const rvg_word *v, int nw, int i)
   if (HI(v)[w] & bit) return '+';
   if (LO(v, nw)[w] & bit) return '-';
   return '?';
-}
-
-int rvg_vec_match(const rvg_word *a, const rvg_word *b, int nw)
-{
-  rvg_word clash = 0;
-  for (int w = 0; w < nw; w++)
-    clash |= (HI(a)[w] & LO(b, nw)[w]) | (LO(a, nw)[w] & HI(b)[w]);
-  return clash == 0;
-}
-
-void rvg_vec_change(rvg_word *s, const rvg_word *c, int nw)
-{
-  for (int w = 0; w < nw; w++) {
-    rvg_word hi = (HI(s)[w] | HI(c)[w]) & ~LO(c, nw)[w];
-    rvg_word lo = (LO(s, nw)[w] | LO(c, nw)[w]) & ~HI(c)[w];
-    HI(s)[w] = hi;
-    LO(s, nw)[w] = lo;
-  }
 }
 
 int rvg_vec_equal(const rvg_word *a, const rvg_word *b, int nw)

@@ -27,10 +27,25 @@ void rvg_vec_copy(rvg_word *dst, const rvg_word *src, int nw);
 void rvg_vec_set(rvg_word *v, int nw, int i, char val);
 /* The value of feature i: '+', '-' or '?'. */
 char rvg_vec_get(const rvg_word *v, int nw, int i);
-/* True unless one vector has '+' where the other has '-'. */
-int rvg_vec_match(const rvg_word *a, const rvg_word *b, int nw);
+/* True unless one vector has '+' where the other has '-'.  (Inline, as
+** rvg_vec_change: they are the parser's inner loop, one or two words.) */
+static inline int rvg_vec_match(const rvg_word *a, const rvg_word *b, int nw)
+{
+  rvg_word clash = 0;
+  for (int w = 0; w < nw; w++)
+    clash |= (a[w] & b[nw + w]) | (a[nw + w] & b[w]);
+  return clash == 0;
+}
 /* Where c is not '?', s takes c's value. */
-void rvg_vec_change(rvg_word *s, const rvg_word *c, int nw);
+static inline void rvg_vec_change(rvg_word *s, const rvg_word *c, int nw)
+{
+  for (int w = 0; w < nw; w++) {
+    rvg_word hi = (s[w] | c[w]) & ~c[nw + w];
+    rvg_word lo = (s[nw + w] | c[nw + w]) & ~c[w];
+    s[w] = hi;
+    s[nw + w] = lo;
+  }
+}
 /* True if both vectors are identical. */
 int rvg_vec_equal(const rvg_word *a, const rvg_word *b, int nw);
 /* Read the thesis's digit notation (1 on, 0 off, 2 mask); -1 on error. */
