@@ -37,6 +37,8 @@
 ** is bounded by ARENA_KEEP; blocks beyond it are handed back at a reset. */
 #define ARENA_BLOCK 65536            /* the least block size */
 #define ARENA_KEEP (64u << 20)       /* the most bytes kept across a reset */
+#define ARENA_ALIGN 8                /* what the parser keeps needs no more
+                                        (pointers, sizes, 64-bit words) */
 
 typedef struct block {
   struct block *next;                /* the block filled after this one */
@@ -50,9 +52,9 @@ struct rvg_arena {
   size_t total;                      /* bytes handed out since reset */
 };
 
-static void *arena_alloc(rvg_arena *a, size_t n)
+/* arena_alloc's slow path: the next kept block, or a new one. */
+static void *arena_grow(rvg_arena *a, size_t n)
 {
-  n = (n + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
   block *b = a->cur;
   while (!b || b->used + n > b->size) {
     if (b && b->next && b->next->size >= n) {   /* a kept block */
@@ -70,6 +72,17 @@ static void *arena_alloc(rvg_arena *a, size_t n)
     b = nb;
   }
   a->cur = b;
+  void *p = (char *)b->data + b->used;
+  b->used += n;
+  a->total += n;
+  return p;
+}
+
+static inline void *arena_alloc(rvg_arena *a, size_t n)
+{
+  n = (n + ARENA_ALIGN - 1) / ARENA_ALIGN * ARENA_ALIGN;
+  block *b = a->cur;
+  if (!b || b->used + n > b->size) return arena_grow(a, n);
   void *p = (char *)b->data + b->used;
   b->used += n;
   a->total += n;
@@ -519,10 +532,28 @@ int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
   p->strategy = strategy;
   p->budget = 2000000;
   p->arena = calloc(1, sizeof *p->arena);
+  p->scratch[0] = calloc(1, sizeof *p->arena);
+  p->scratch[1] = calloc(1, sizeof *p->arena);
   size_t np = g->nprod > 0 ? (size_t)g->nprod : 1;
   p->plen = malloc(sizeof(int) * np);
   p->psem = malloc(np);
-  if (!p->arena || !p->plen || !p->psem) { rvg_parse_free(p); return -1; }
+  size_t tot = 0;
+  for (int i = 0; x && i < x->n; i++) tot += (size_t)x->e[i].nprod;
+  p->same = malloc(sizeof(int) * (tot ? tot : 1));
+  p->sameat = malloc(sizeof(int) * (size_t)(x && x->n > 0 ? x->n : 1));
+  if (!p->arena || !p->scratch[0] || !p->scratch[1] || !p->plen || !p->psem ||
+      !p->same || !p->sameat) { rvg_parse_free(p); return -1; }
+  tot = 0;
+  for (int i = 0; x && i < x->n; i++) {
+    const rvg_entry *e = &x->e[i];
+    p->sameat[i] = (int)tot;
+    for (int k = 0; k < e->nprod; k++) {
+      int j = k - 1;
+      while (j >= 0 && e->prod[j] != e->prod[k]) j--;
+      p->same[tot + (size_t)k] = j;
+    }
+    tot += (size_t)e->nprod;
+  }
   for (int i = 0; i < g->nprod; i++) {
     const rvg_prod *q = &g->prod[i];
     p->plen[i] = (int)strlen(q->name);
@@ -536,9 +567,14 @@ int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
 void rvg_parse_free(rvg_parser *p)
 {
   if (p->arena) { arena_free(p->arena); free(p->arena); }
+  for (int i = 0; i < 2; i++)
+    if (p->scratch[i]) { arena_free(p->scratch[i]); free(p->scratch[i]); p->scratch[i] = NULL; }
   free(p->plen);
   free(p->psem);
   free(p->resume);
+  free(p->same);
+  free(p->sameat);
+  p->same = p->sameat = NULL;
   p->arena = NULL;
   p->plen = NULL;
   p->psem = NULL;
@@ -546,11 +582,16 @@ void rvg_parse_free(rvg_parser *p)
   p->capres = 0;
 }
 
-static rvg_word *vdup(rvg_parser *p, const rvg_word *v, int nw)
+static rvg_word *vdup_in(rvg_arena *a, const rvg_word *v, int nw)
 {
-  rvg_word *c = arena_alloc(p->arena, sizeof(rvg_word) * 2 * (size_t)nw);
+  rvg_word *c = arena_alloc(a, sizeof(rvg_word) * 2 * (size_t)nw);
   if (c) rvg_vec_copy(c, v, nw);
   return c;
+}
+
+static rvg_word *vdup(rvg_parser *p, const rvg_word *v, int nw)
+{
+  return vdup_in(p->arena, v, nw);
 }
 
 /* Does production pr, lexing entry en, pass its semantic test on a path
@@ -764,7 +805,8 @@ done:
 
 typedef struct qpath {
   rvg_word *vec;                     /* this copy of the CSSR */
-  rvg_word *stm;                     /* its short-term memory register */
+  const rvg_word *stm;               /* its short-term memory register
+                                        (shared by paths until one changes it) */
   const rvg_event *ev;               /* its trace and CPSR */
   const unsigned char *left;         /* productions left (explored set) */
   int nleft;                         /* length of left, 0 in queues */
@@ -795,12 +837,12 @@ static int same_path(const qpath *a, const qpath *b, int nw)
 /* Add a path unless an equal one (same CSSR, memory and, for explored
 ** sets, productions left) is there; 1 if added, 0 if merged, -1 when out
 ** of memory. */
-static int qset_add(rvg_parser *p, qset *q, const qpath *x)
+static int qset_add(rvg_parser *p, rvg_arena *a, qset *q, const qpath *x)
 {
   int nw = p->g->nw;
   if (q->n * 2 >= q->hcap) {
     int nc = q->hcap ? q->hcap * 2 : 64;
-    unsigned *nh = arena_alloc(p->arena, sizeof(unsigned) * (size_t)nc);
+    unsigned *nh = arena_alloc(a, sizeof(unsigned) * (size_t)nc);
     if (!nh) return -1;
     memset(nh, 0, sizeof(unsigned) * (size_t)nc);
     for (int i = 0; i < q->n; i++) {
@@ -818,7 +860,7 @@ static int qset_add(rvg_parser *p, qset *q, const qpath *x)
   }
   if (q->n == q->cap) {
     int nc = q->cap ? q->cap * 2 : 16;
-    qpath *nv = arena_alloc(p->arena, sizeof(qpath) * (size_t)nc);
+    qpath *nv = arena_alloc(a, sizeof(qpath) * (size_t)nc);
     if (!nv) return -1;
     if (q->n) memcpy(nv, q->v, sizeof(qpath) * (size_t)q->n);
     q->v = nv;
@@ -829,12 +871,20 @@ static int qset_add(rvg_parser *p, qset *q, const qpath *x)
   return 1;
 }
 
+/* Empty q, keeping its memory (only a table that holds paths is cleared). */
+static void qset_clear(qset *q)
+{
+  if (q->n) memset(q->hash, 0, sizeof(unsigned) * (size_t)q->hcap);
+  q->n = 0;
+}
+
 typedef struct qctx {
   rvg_parser *p;                     /* the parser */
   const rvg_sentence *s;             /* the sentence */
   int word;                          /* current token */
   int en;                            /* lexicon entry being explored */
   qset *next;                        /* queue for the next word */
+  rvg_arena *tmp;                    /* this word's scratch memory */
   qset seen;                         /* states already explored here */
   int status;                        /* RVG_OK once accepted */
   int reached_end;                   /* a path lexed the last word */
@@ -847,24 +897,25 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
   rvg_parser *p = c->p;
   const rvg_grammar *g = p->g;
   const rvg_entry *e = &p->x->e[c->en];
+  const int *same = p->same + p->sameat[c->en];
   int nw = g->nw;
   for (int i = 0; i < e->nprod && c->status != RVG_OK; i++) {
     if (!left[i]) continue;
     int pr = e->prod[i], dup = 0;
-    for (int j = 0; j < i && !dup; j++)  /* an earlier copy still left does */
-      dup = left[j] && e->prod[j] == pr; /* the same: fire the first only */
+    for (int j = same[i]; j >= 0 && !dup; j = same[j])  /* an earlier copy */
+      dup = left[j];                 /* still left does the same: fire the first only */
     if (dup) continue;
     const rvg_prod *q = &g->prod[pr];
     if (++p->steps > p->budget) { p->exhausted = 1; return 0; }
     if (!rvg_vec_match(x->vec, q->cond, nw) || !sem_ok(p, pr, c->en, x->ev->fsem)) continue;
     qpath y;
-    y.vec = vdup(p, x->vec, nw);
-    y.stm = vdup(p, x->stm, nw);
+    y.vec = vdup_in(c->tmp, x->vec, nw);
+    y.stm = x->stm;                  /* shared until storeRel changes it */
     y.ev = x->ev;
     y.left = NULL;
     y.nleft = 0;
-    unsigned char *l2 = arena_alloc(p->arena, (size_t)e->nprod + 1);
-    if (!y.vec || !y.stm || !l2) return -1;
+    unsigned char *l2 = arena_alloc(c->tmp, (size_t)e->nprod + 1);
+    if (!y.vec || !l2) return -1;
     if (e->nprod) memcpy(l2, left, (size_t)e->nprod);
     l2[i] = 0;
     int lexed = 0;
@@ -873,10 +924,14 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
       const rvg_event *ne = NULL;
       switch (a->kind) {
         case RVG_ACT_SAVE: continue;       /* every path is kept anyway */
-        case RVG_ACT_STOREREL:
-          rvg_vec_change(y.stm, y.vec, nw);
+        case RVG_ACT_STOREREL: {
+          rvg_word *m = vdup(p, y.stm, nw);
+          if (!m) return -1;
+          rvg_vec_change(m, y.vec, nw);
+          y.stm = m;
           ne = ev_push(p, c->s, y.ev, RVG_EV_STORE, -1, -1, -1, y.ev->fsem);
           break;
+        }
         case RVG_ACT_RESTOREREL:
           rvg_vec_clear(y.vec, nw);
           rvg_vec_change(y.vec, y.stm, nw);
@@ -910,7 +965,7 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
       }
       rvg_vec_change(y.vec, q->change, nw);
       trace_line(p, c->s, "lex", q->name, c->s->word[c->word], y.vec, y.ev);
-      if (qset_add(p, c->next, &y) < 0) return -1;
+      if (qset_add(p, c->tmp, c->next, &y) < 0) return -1;
       continue;
     }
     rvg_vec_change(y.vec, q->change, nw);
@@ -923,7 +978,7 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
     ** CSSR and memory with the same productions left behave the same */
     y.left = l2;
     y.nleft = e->nprod;
-    int added = qset_add(p, &c->seen, &y);
+    int added = qset_add(p, c->tmp, &c->seen, &y);
     y.left = NULL;
     y.nleft = 0;
     if (added < 0) return -1;
@@ -938,34 +993,42 @@ static int run_queue(rvg_parser *p, const rvg_sentence *s)
   int nw = p->g->nw;
   qset cur = { 0 }, nxt = { 0 };
   qpath x;
+  rvg_word *stm = vdup(p, p->g->init, nw);
   x.vec = vdup(p, p->g->init, nw);
-  x.stm = vdup(p, p->g->init, nw);
-  if (!x.vec || !x.stm) return RVG_NOMEM;
-  rvg_vec_clear(x.stm, nw);
+  if (!x.vec || !stm) return RVG_NOMEM;
+  rvg_vec_clear(stm, nw);
+  x.stm = stm;
   x.ev = &start_event;
   x.left = NULL;
   x.nleft = 0;
   p->furthest = &start_event;
-  if (qset_add(p, &cur, &x) < 0) return RVG_NOMEM;
+  if (qset_add(p, p->arena, &cur, &x) < 0) return RVG_NOMEM;
   int reached_end = 0;
+  qctx c;                            /* its seen set kept from word to word */
+  memset(&c, 0, sizeof c);
   for (int w = 0; w < s->n; w++) {
     if (s->lk[w].n == 0) { p->unknown = w; return RVG_UNKNOWN; }
+    /* the queue and copies made for word w-2 are dead: its scratch is w's */
+    rvg_arena *tmp = p->scratch[w & 1];
+    p->scratch_used += tmp->total;
+    arena_reset(tmp);
     memset(&nxt, 0, sizeof nxt);
-    qctx c;
-    memset(&c, 0, sizeof c);
+    memset(&c.seen, 0, sizeof c.seen);
+    c.tmp = tmp;
     c.p = p;
     c.s = s;
     c.word = w;
     c.next = &nxt;
     c.status = RVG_FAIL;
+    c.reached_end = 0;
     for (int i = 0; i < cur.n && c.status != RVG_OK; i++) {
       for (int k = 0; k < s->lk[w].n && c.status != RVG_OK; k++) {
         c.en = s->lk[w].idx[k];
         const rvg_entry *e = &p->x->e[c.en];
-        unsigned char *left = arena_alloc(p->arena, (size_t)e->nprod + 1);
+        unsigned char *left = arena_alloc(tmp, (size_t)e->nprod + 1);
         if (!left) return RVG_NOMEM;
         memset(left, 1, (size_t)e->nprod);
-        memset(&c.seen, 0, sizeof c.seen);
+        qset_clear(&c.seen);
         if (explore(&c, &cur.v[i], left, e->nprod) < 0) return RVG_NOMEM;
         if (p->exhausted) return RVG_FAIL;
       }
@@ -982,6 +1045,9 @@ static int run_queue(rvg_parser *p, const rvg_sentence *s)
 int rvg_parse_run(rvg_parser *p, const rvg_sentence *s)
 {
   arena_reset(p->arena);
+  arena_reset(p->scratch[0]);
+  arena_reset(p->scratch[1]);
+  p->scratch_used = 0;
   p->path = NULL;
   p->furthest = &start_event;
   p->unknown = -1;
@@ -999,6 +1065,6 @@ int rvg_parse_run(rvg_parser *p, const rvg_sentence *s)
         p->status = RVG_UNKNOWN;
         break;
       }
-  p->mem = p->arena->total;
+  p->mem = p->arena->total + p->scratch_used + p->scratch[0]->total + p->scratch[1]->total;
   return p->status;
 }

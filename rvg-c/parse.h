@@ -84,9 +84,17 @@ typedef struct rvg_parser {
   long budget;                       /* most production tests per sentence */
   FILE *trace;                       /* --trace output, or NULL */
   rvg_arena *arena;                  /* per-sentence memory */
+  rvg_arena *scratch[2];             /* queue: per-word memory (CSSR copies,
+                                        queues), words in turn: a long
+                                        sentence reuses it, word by word */
+  size_t scratch_used;               /* bytes it handed out this sentence */
   int *plen;                         /* each production's name length */
   unsigned char *psem;               /* each production's semantic test:
                                         1 if it lexes with no open before */
+  int *same;                         /* queue: for each entry's production i,
+                                        the last j < i that is the same one,
+                                        or -1 (entries' lists end to end) */
+  int *sameat;                       /* where each entry's part of same starts */
   int *resume;                       /* backtracking: registers to resume */
   int capres;                        /* resume's size */
   /* results of the last rvg_parse_run */
