@@ -24,11 +24,6 @@ void rvg_vec_clear(rvg_word *v, int nw)
   memset(v, 0, sizeof(rvg_word) * 2 * (size_t)nw);
 }
 
-void rvg_vec_copy(rvg_word *dst, const rvg_word *src, int nw)
-{
-  memmove(dst, src, sizeof(rvg_word) * 2 * (size_t)nw);
-}
-
 void rvg_vec_set(rvg_word *v, int nw, int i, char val)
 {
   rvg_word bit = (rvg_word)1 << (i % 64);

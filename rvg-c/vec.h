@@ -21,8 +21,11 @@ typedef uint64_t rvg_word;           /* one word of a HI or LO bit vector */
 int rvg_vec_words(int nfeat);
 /* Set every feature of v to '?'. */
 void rvg_vec_clear(rvg_word *v, int nw);
-/* Copy src to dst. */
-void rvg_vec_copy(rvg_word *dst, const rvg_word *src, int nw);
+/* Copy src to dst (inline: the parser copies a CSSR at every fork). */
+static inline void rvg_vec_copy(rvg_word *dst, const rvg_word *src, int nw)
+{
+  for (int w = 0; w < 2 * nw; w++) dst[w] = src[w];
+}
 /* Set feature i to '+', '-' or '?'; other characters are ignored. */
 void rvg_vec_set(rvg_word *v, int nw, int i, char val);
 /* The value of feature i: '+', '-' or '?'. */
