@@ -15,7 +15,9 @@
     centred on (X,Y), from Z up to Z+H; a roll of 90 (mod 180) swaps L and W.
     The gripper's tool point is at the held object's bottom centre, so a held
     object moves with the arm.  Everything here is side-effect free; the
-    planner (planner.pl) keeps the current world and performs the motions.
+    current world is kept by world_store.pl (indexed, and asked about one
+    place through a local world of this shape), and the planner
+    (planner.pl) performs the motions.
 */
 
 :- module(world,
