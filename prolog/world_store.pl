@@ -78,8 +78,37 @@ world_store_world(w(Os, Arm, H)) :-
     pairs_values(Ps1, Os),
     arm_(Arm), held_(H).
 
-%!  world_store_set(+W) is det.  W becomes the current world.
-world_store_set(w(Os, Arm, H)) :-
+%!  world_store_set(+W) is det.
+%
+%   W becomes the current world.  When W has the objects the store has, in
+%   the same order (Pragma putting back the world after a rehearsal), only
+%   what differs is changed; else everything is replaced.
+world_store_set(W) :-
+    W = w(Os, Arm, H),
+    findall(S-N, obj_(N, S, _, _, _, _), SNs),
+    keysort(SNs, SNs1),
+    pairs_values(SNs1, Ns0),
+    maplist(obj_name, Os, Ns),
+    (   Ns == Ns0
+    ->  maplist(put_back, Os),
+        world_store_set_held(H),
+        (   arm_(Arm) -> true
+        ;   retractall(arm_(_)), assertz(arm_(Arm)), changed(arm(Arm))
+        )
+    ;   replace(W)
+    ).
+
+obj_name(obj(N, _, _, _, _), N).
+
+put_back(obj(N, L, O, F, A)) :-
+    (   obj_(N, _, L0, O0, F0, A0), L0-O0-F0-A0 == L-O-F-A
+    ->  true
+    ;   world_store_update(N, becomes(obj(N, L, O, F, A)))
+    ).
+
+becomes(New, _, New).
+
+replace(w(Os, Arm, H)) :-
     clear,
     flag(world_store_seq, _, 0),
     assertz(arm_(Arm)), assertz(held_(H)),

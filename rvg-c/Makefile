@@ -110,7 +110,9 @@ bench: bench_rvg rvg
 	@cat bench.out
 	@awk '/^same/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") ns[$$2] = $$(i-1) } \
 	  /^dcg/ { for (i = 1; i <= NF; i++) if ($$i == "ns/word") d = $$(i-1) } \
-	  END { printf "ratio  DCG ns/word / RVG ns/word on the sentences both accept: backtrack %.1fx, queue %.1fx\n", d/ns["backtrack"], d/ns["queue"] }' bench.out
+	  END { printf "ratio  DCG ns/word / RVG ns/word on the sentences both accept: backtrack %.1fx, queue %.1fx\n", d/ns["backtrack"], d/ns["queue"]; \
+	        for (st in ns) printf "goal | rvg against a fair DCG (indexed lexicon, tokenizing on both sides), %s | %.0f ns/word | the DCG %.0f ns/word | %.1fx faster | >= 5x | %s\n", \
+	          st, ns[st], d, d/ns[st], (d/ns[st] >= 5 ? "met" : "NOT met") }' bench.out
 	@rm -f bench.out bench-tokens.txt bench-dcgset.txt bench-dcgset.tsv
 	@$(MAKE) -s --no-print-directory -C ../calc tmsim && $(MAKE) -s --no-print-directory all bench_seam && ./bench_seam ..
 	@sh ../tests/rvg/bench_memory.sh ./rvg

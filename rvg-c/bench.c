@@ -227,6 +227,9 @@ static int process_bench(const char *rvg, const rvg_grammar *g, const rvg_lexico
            " | in-process %4.0f ns/word, ratio %.2fx | goal <= %.0f ns/word: %s\n",
            label, sname[st], PROCESS_SENTENCES, words, pipe_ns, file_ns, inproc[st],
            worst / inproc[st], GOAL_NS, worst <= GOAL_NS ? "met" : "NOT met");
+    printf("goal | rvg whole process, %s grammar, %s, %d sentences | %.0f ns/word | in-process parse %.0f ns/word"
+           " | %.2fx | <= %.0f ns/word | %s\n", label, sname[st], PROCESS_SENTENCES, worst, inproc[st],
+           worst / inproc[st], GOAL_NS, worst <= GOAL_NS ? "met" : "NOT met");
   }
   if (!longs) return 0;
   int ntok = 0;
@@ -246,6 +249,9 @@ static int process_bench(const char *rvg, const rvg_grammar *g, const rvg_lexico
     printf("%-6s %-9s long    %ld sentences of %d tokens (parse): pipe %4.0f ns/word, file %4.0f ns/word"
            " | short sentences %4.0f ns/word, ratio %.2fx | goal <= 1x: %s\n",
            label, sname[st], lines, ntok, pipe_ns, file_ns, shortns[st], worst / shortns[st],
+           worst <= shortns[st] ? "met" : "NOT met");
+    printf("goal | rvg, %d-token sentences, %s grammar, %s | %.0f ns/word | short sentences %.0f ns/word"
+           " | %.2fx | <= 1x | %s\n", ntok, label, sname[st], worst, shortns[st], worst / shortns[st],
            worst <= shortns[st] ? "met" : "NOT met");
   }
   free(line);

@@ -43,8 +43,10 @@ echo "Machine: $(nproc 2>/dev/null || echo '?') cores, ${CPU:-unknown CPU}; load
 echo
 echo "| goal | figure | baseline (same run) | ratio | target | status |"
 echo "|---|---|---|---|---|---|"
-grep '^goal | ' "$LOG" | sed 's/^goal | //; s/^/| /; s/$/ |/'
-n=$(grep -c '^goal | ' "$LOG")
-m=$(grep '^goal | ' "$LOG" | grep -c '| met$')
+# micc's bench runs calc's kinematics bench again: each goal once, the first
+grep '^goal | ' "$LOG" | awk -F' [|] ' '!seen[$2]++' > "$OUT"
+sed 's/^goal | //; s/^/| /; s/$/ |/' "$OUT"
+n=$(grep -c . "$OUT")
+m=$(grep -c '| met$' "$OUT")
 echo
 echo "$m of $n goals met."

@@ -115,6 +115,20 @@ test(follows_changes_as_the_pure_updates) :-
     world_objects(W8, Ns),
     forall(member(O, Ns), same_answers(W8, O)).
 
+%   Pragma puts the world back after a rehearsal: the same objects, some
+%   moved, one held.  Only what differs is changed, and the cells with it.
+test(puts_back_a_world_of_the_same_objects) :-
+    forall(between(1, 5, _),
+           ( random_cell(40, W), world_store_set(W),
+             world_objects(W, [A, B|_]),
+             world_store_set_held(A),
+             world_store_set_arm([-3,7.5,6], [-90,0,1]),
+             world_store_update(B, set_loc([9.75,-9.75,0])),
+             world_store_set(W),
+             check_same(W),
+             world_objects(W, Ns),
+             forall(member(O, Ns), same_answers(W, O)) )).
+
 :- end_tests(world_store).
 
 initial :- world_initial(W), world_store_set(W).
