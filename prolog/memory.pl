@@ -79,8 +79,7 @@
     node_/6,            % node_(Id, Parent, Request, Kind, Start, End); Parent none for a request
     status_/3,          % status_(Id, Request, failed): only failed nodes are listed
     base_/3,            % base_(Request, Seq, World): the world when Request began
-    delta_/3,           % delta_(Request, Seq, Changes): world_store's changes heard by Seq
-    pending_/1,         % a change of the current world since the last event
+    delta_/3,           % delta_(Request, Seq, Change): a world_store change heard by Seq
     request_order_/1,   % request_order_(Id), oldest first
     has_child_/1,       % has_child_(Id): an open node has a kept child
     limit_/1.           % the number of requests kept
@@ -94,7 +93,6 @@ memory_reset :-
     retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_,_)),
     retractall(base_(_,_,_)), retractall(delta_(_,_,_)),
     retractall(request_order_(_)), retractall(has_child_(_)),
-    retractall(pending_(_)),
     nb_setval(memory_open, []),
     flag(memory_seq, _, 0),
     nb_setval(memory_count, 0).
@@ -143,26 +141,21 @@ record(E) :-
     ->  close_all(Open0, S), Open1 = []           % a request left open: close it
     ;   Open1 = Open0
     ),
-    note_world(Open1, S),
     event(E, S, Open1, Open),
     ( Open == Open0 -> true ; nb_setval(memory_open, Open) ).
 
-%   The world as it is when event S is heard: the changes since the last.
-note_world(Open, S) :-
-    (   \+ pending_(_)
-    ->  true
-    ;   findall(C, retract(pending_(C)), Cs),
-        (   open_request(Open, R) -> assertz(delta_(R, S, Cs)) ; true )
-    ).
-
 %!  memory_world_change(+Change) is det.
 %
-%   world_store.pl's listener: a change to the current world, kept for the
-%   next event while a request is open (not in a rehearsal, whose world is
-%   put back).
+%   world_store.pl's listener: a change to the current world, kept while a
+%   request is open (not in a rehearsal, whose world is put back) under
+%   the number the next event will get, so the world when event S is heard
+%   is the request's first world with every change kept under S or before.
 memory_world_change(C) :-
     (   motion_rehearsing -> true
-    ;   nb_current(memory_open, [_|_]) -> assertz(pending_(C))
+    ;   nb_current(memory_open, Open), Open = [_|_]
+    ->  open_request(Open, R),
+        flag(memory_seq, S0, S0), S is S0 + 1,
+        assertz(delta_(R, S, C))
     ;   true
     ).
 
@@ -204,7 +197,6 @@ not_a_request(connected(_)).
 begin_request(R, S) :-
     next_id(R),
     world_store_world(W),
-    retractall(pending_(_)),
     assertz(base_(R, S, W)),
     assertz(request_order_(R)),
     state(memory_count, C0), C is C0 + 1, nb_setval(memory_count, C),
@@ -292,12 +284,10 @@ apply_change(arm(A), w(Os, _, H), w(Os, A, H)) :- !.
 apply_change(held(H), w(Os, A, _), w(Os, A, H)) :- !.
 apply_change(world(W), _, W).
 
-apply_changes(Cs, W0, W) :- foldl(apply_change, Cs, W0, W).
-
 world_at(R, S, W) :-
     base_(R, _, W0),
-    findall(Cs, ( delta_(R, S1, Cs), S1 =< S ), Css),
-    foldl(apply_changes, Css, W0, W).
+    findall(C, ( delta_(R, S1, C), S1 =< S ), Cs),
+    foldl(apply_change, Cs, W0, W).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Queries
