@@ -23,6 +23,7 @@
             console_banner/0,
             console_help/0
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(render).
 :- use_module(world).

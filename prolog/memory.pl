@@ -69,6 +69,7 @@
             memory_touched/2,             % +Id, -Parts
             memory_stats/1                % -Stats
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(error)).

@@ -50,6 +50,7 @@
             miclog_listener/1,            % +Event
             miclog_lines/1                % -Lines (for tests)
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- autoload(library(readutil), [read_file_to_codes/3, read_file_to_string/3]).  % lazy, off the start-up path

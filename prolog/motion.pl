@@ -59,6 +59,7 @@
             motion_rehearsing/0,
             exception_text/2              % +Exception, -Text
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 
 :- meta_predicate motion_add_listener(+, 1), motion_set_actuator(:), motion_rehearse(0),
                   motion_set_stop_check(0).

@@ -79,6 +79,7 @@
             current_world/1,              % -World (world.pl term)
             set_world/1                   % +World
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(error)).

@@ -63,6 +63,7 @@
             part_support/3,               % +World, +Name, -Support
             goal_line/2                   % +Goal, -Text
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(occurs), [sub_term/2]).

@@ -36,6 +36,7 @@
             superlative/5,                % +W, +Measure, +Dir, +Names, -Best
             place_spot/6                  % +W, +Rel, +Moved, +Ref, :Reach, -Spot
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(error)).

@@ -19,6 +19,7 @@
             goal_header_text/2,           % +Goal, -Atom
             goal_text/2                   % +Goal, -Atom   "putOn(part2, part3)"
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 

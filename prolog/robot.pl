@@ -10,6 +10,7 @@
             robot_links/2,                % +Point, -Links
             robot_path/4                  % +From, +To, +N, -Frames
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- autoload(library(error), [must_be/2, type_error/2]).
 :- autoload(library(shlib), [load_foreign_library/1]).
 :- autoload(library(lists), [member/2]).
@@ -245,8 +246,8 @@ prolog:error_message(robot(Msg)) -->
     [ 'TeachMover: ~w'-[Msg] ].
 
 must_be_point(P) :-
-    (   compound(P), P = p(X,Y,Z,Pi,R,G),
-        forall(member(V, [X,Y,Z,Pi,R,G]), number(V))
+    (   P = p(X,Y,Z,Pi,R,G),
+        number(X), number(Y), number(Z), number(Pi), number(R), number(G)
     ->  true
     ;   type_error('p/6 point', P)
     ).

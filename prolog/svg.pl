@@ -41,6 +41,7 @@
             world_cell_svg/2,             % +World, -Text
             svg_scale/1                   % -PxPerInch
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(error)).

@@ -67,6 +67,7 @@
             world_attr_value_problem/2,   % +Value, -Why
             boxes_contact_pairs/2         % +[I-Box], -[I-J]
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
@@ -493,14 +494,15 @@ cell_z(100).
 %   the body, behind the base, beyond the reach of the two 7 in links.
 %   Total on any finite numbers (no overflow), and refuses the others.
 world_point_problem(p(X,Y,Z,P,R,G), Why) :-
-    (   \+ maplist(finite_number, [X,Y,Z,P,R,G])
+    (   \+ ( finite_number(X), finite_number(Y), finite_number(Z),
+             finite_number(P), finite_number(R), finite_number(G) )
     ->  Why = 'not a point of finite numbers'
     ;   Z < -1.0e-6             -> Why = 'below the table'
     ;   G < -1.0e-6             -> Why = 'beyond the gripper range (0 to 3 in)'
     ;   G > 3 + 1.0e-6          -> Why = 'beyond the gripper range (0 to 3 in)'
     ;   abs(R) > 360 + 1.0e-6   -> Why = 'beyond the roll range (+-360 degrees)'
     ;   abs(P) > 90 + 1.0e-6    -> Why = 'beyond the pitch range (+-90 degrees)'
-    ;   huge([X,Y,Z])
+    ;   ( abs(X) > 1000 ; abs(Y) > 1000 ; abs(Z) > 1000 )   % the arithmetic below is not needed
     ->  (   X < -1.0e-6 -> Why = 'beyond the base range (+-90 degrees)' ; Why = 'beyond reach' )
     ;   sqrt(X*X + Y*Y) < 2.25  -> Why = 'too close to the body'
     ;   X < -1.0e-6             -> Why = 'beyond the base range (+-90 degrees)'
@@ -511,8 +513,6 @@ world_point_problem(p(X,Y,Z,P,R,G), Why) :-
     ->  Why = 'beyond reach'
     ).
 
-%   Far beyond any reach: the arithmetic of the check is not needed.
-huge(Vs) :- member(V, Vs), abs(V) > 1000, !.
 
 %!  world_loc_problem(+Loc, -Why) is semidet.
 %

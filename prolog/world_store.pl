@@ -46,6 +46,7 @@
             world_store_max_top/2,        % +Exclude, -Top
             world_store_listen/1          % :Goal
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(world).

@@ -38,6 +38,7 @@
             worldfile_read/3,             % +File, -World, -Errors
             worldfile_read/4              % +File, +Options, -World, -Errors
           ]).
+:- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(pairs)).
