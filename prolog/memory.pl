@@ -82,18 +82,20 @@
     base_/3,            % base_(Request, Seq, World): the world when Request began
     delta_/3,           % delta_(Request, Seq, Change): a world_store change heard by Seq
     request_order_/1,   % request_order_(Id), oldest first
-    has_child_/1,       % has_child_(Id): an open node has a kept child
     limit_/1.           % the number of requests kept
 
 /* Open nodes are kept in a global variable, not the database: a list of
-   open(Id, Kind, Start, Implicit) with the innermost first.  Implicit is
-   true for the request made for a task typed at the planner's toplevel. */
+   open(Id, Kind, Start, Implicit, Child) with the innermost first.
+   Implicit is true for the request made for a task typed at the planner's
+   toplevel.  Child becomes true (nb_setarg/3, in the stored list itself)
+   when a child of the node is kept, which decides whether a subtask is
+   kept; it used to be a fact asserted and retracted per node. */
 
 %!  memory_reset is det.  Forgets everything.
 memory_reset :-
     retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_,_)),
     retractall(base_(_,_,_)), retractall(delta_(_,_,_)),
-    retractall(request_order_(_)), retractall(has_child_(_)),
+    retractall(request_order_(_)),
     nb_setval(memory_open, []),
     flag(memory_seq, _, 0),
     nb_setval(memory_count, 0).
@@ -160,34 +162,34 @@ memory_world_change(C) :-
     ;   true
     ).
 
-open_request(Open, R) :- last(Open, open(R, _, _, _)).
+open_request(Open, R) :- last(Open, open(R, _, _, _, _)).
 
-event(request_started(Text, Clause, Goals), S, [], [open(R, request(Text, Clause, Goals), S, false)]) :- !,
+event(request_started(Text, Clause, Goals), S, [], [open(R, request(Text, Clause, Goals), S, false, false)]) :- !,
     begin_request(R, S).
 event(request_ended(_), S, Open, []) :- !,
     close_all(Open, S).
 event(task_started(G), _, [], []) :- not_a_request(G), !.
-event(task_started(G), S, Open0, [open(T, task(G), S, false)|Open]) :- !,
+event(task_started(G), S, Open0, [open(T, task(G), S, false, false)|Open]) :- !,
     (   Open0 == []
     ->  begin_request(R, S),
-        Open = [open(R, request(none, none, [G]), S, true)]
+        Open = [open(R, request(none, none, [G]), S, true, false)]
     ;   Open = Open0
     ),
     next_id(T).
 event(task_done(_), S, Open0, Open) :- !, end_task(done, S, Open0, Open).
 event(task_failed(_, _), S, Open0, Open) :- !, end_task(failed, S, Open0, Open).
-event(subtask_started(K), S, Open, [open(Id, K, S, false)|Open]) :- !,
+event(subtask_started(K), S, Open, [open(Id, K, S, false, false)|Open]) :- !,
     Open = [_|_], next_id(Id).
 event(subtask_ended(K, St), S, Open0, Open) :- !,
-    (   append(Inner, [open(Id, K1, S0, I)|Open], Open0), K1 =@= K
-    ->  close_inner(Inner, [open(Id, K1, S0, I)|Open], S),
-        close_node(open(Id, K1, S0, I), Open, S, St)
+    (   append(Inner, [E|Open], Open0), E = open(_, K1, _, _, _), K1 =@= K
+    ->  close_inner(Inner, [E|Open], S),
+        close_node(E, Open, S, St)
     ;   Open = Open0
     ).
 event(Motion, S, Open, Open) :-
-    (   Open = [open(P, _, _, _)|_]
+    (   Open = [open(P, _, _, _, _)|_]
     ->  open_request(Open, R), next_id(Id),
-        assertz(node_(Id, P, R, motion(Motion), S, S)), note_child(P)
+        assertz(node_(Id, P, R, motion(Motion), S, S)), note_child(Open)
     ;   true
     ).
 
@@ -204,10 +206,10 @@ begin_request(R, S) :-
     trim.
 
 end_task(St, S, Open0, Open) :-
-    (   append(Inner, [open(T, task(G), S0, I)|Open1], Open0)
-    ->  close_inner(Inner, [open(T, task(G), S0, I)|Open1], S),
-        close_node(open(T, task(G), S0, I), Open1, S, St),
-        (   Open1 = [open(_, request(_, _, _), _, true)] -> close_all(Open1, S), Open = []
+    (   append(Inner, [E|Open1], Open0), E = open(_, task(_), _, _, _)
+    ->  close_inner(Inner, [E|Open1], S),
+        close_node(E, Open1, S, St),
+        (   Open1 = [open(_, request(_, _, _), _, true, _)] -> close_all(Open1, S), Open = []
         ;   Open = Open1
         )
     ;   Open = Open0
@@ -223,24 +225,21 @@ close_all([], _).
 close_all([O|Os], S) :- close_node(O, Os, S, done), close_all(Os, S).
 
 %   close_node(+Open, +OpenBelowIt, +Seq, +Status)
-close_node(open(Id, Kind, S0, _), Below, S, St) :-
-    (   Below = [open(P, _, _, _)|_] -> true ; P = none ),
+close_node(open(Id, Kind, S0, _, Child), Below, S, St) :-
+    (   Below = [open(P, _, _, _, _)|_] -> true ; P = none ),
     (   Below == [] -> R = Id ; open_request(Below, R) ),
-    (   keep_node(Kind, Id)
-    ->  assertz(node_(Id, P, R, Kind, S0, S)), note_child(P),
+    (   ( Child == true ; Kind = task(_) )    % a subtask only with something under it
+    ->  assertz(node_(Id, P, R, Kind, S0, S)), note_child(Below),
         ( St == done -> true ; assertz(status_(Id, R, St)) )
     ;   Kind = request(_, _, _)
     ->  drop_request(Id)
     ;   true
     ).
 
-%   Requests and tasks are kept; a subtask only when something is under it.
-keep_node(K, Id) :-
-    (   retract(has_child_(Id)) -> true
-    ;   K = task(_)
-    ).
-
-note_child(P) :- ( P == none -> true ; has_child_(P) -> true ; assertz(has_child_(P)) ).
+%   The innermost open node (the head of the stored list) has a kept child.
+note_child([open(_, _, _, _, C)|_]) :- C == true, !.
+note_child([O|_]) :- !, nb_setarg(5, O, true).
+note_child([]).
 
 %   The number of requests kept is counted in memory_count, so keeping
 %   the bound costs nothing while under it.
