@@ -62,6 +62,7 @@
     held_/1,        % the held object's name, or nothing
     band_/3,        % band_(floor(Top), Name, Top), for the highest top
     band_count_/2,  % band_count_(Band, N): N > 0 objects in the band
+    max_top_/2,     % max_top_(Exclude, Top), kept until a filed top changes
     listener_/1.    % call(G, Change) hears every change
 
 cell_size(2.0).
@@ -119,7 +120,7 @@ replace(w(Os, Arm, H)) :-
 clear :-
     retractall(obj_(_,_,_,_,_,_)), retractall(cells_(_,_)), retractall(cell_(_,_)),
     retractall(big_(_)), retractall(arm_(_)), retractall(held_(_)),
-    retractall(band_(_,_,_)), retractall(band_count_(_,_)).
+    retractall(band_(_,_,_)), retractall(band_count_(_,_)), retractall(max_top_(_,_)).
 
 add_obj(obj(N, L, O, F, A)) :-
     flag(world_store_seq, S0, S0 + 1), S is S0 + 1,
@@ -274,7 +275,8 @@ unregister(N) :-
    Every object but the held one is filed under the band of its top
    (floor(Top), in inches), and each band keeps its count.  The highest
    top is in the highest band that holds an object other than Exclude, so
-   finding it looks at the few bands there are and the objects of one.
+   finding it looks at the few bands there are and the objects of one; it
+   is kept until a filed top changes (a part let go of, or gripped).
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
 %!  world_store_max_top(+Exclude, -Top) is det.
@@ -283,6 +285,13 @@ unregister(N) :-
 %   held part is always excluded (world_max_top/3 is only ever asked
 %   without it).
 world_store_max_top(Ex, Top) :-
+    (   max_top_(Ex, T0)
+    ->  Top = T0
+    ;   highest_top(Ex, Top),
+        assertz(max_top_(Ex, Top))
+    ).
+
+highest_top(Ex, Top) :-
     findall(B, band_count_(B, _), Bs0),
     sort(0, @>=, Bs0, Bs),
     (   member(B, Bs),
@@ -292,6 +301,7 @@ world_store_max_top(Ex, Top) :-
     ).
 
 file_top(N, Box) :-
+    retractall(max_top_(_, _)),
     Box = box(_,_,_,_,_,T),
     B is floor(T),
     assertz(band_(B, N, T)),
@@ -300,7 +310,8 @@ file_top(N, Box) :-
 
 unfile_top(N) :-
     (   retract(band_(B, N, _))
-    ->  retract(band_count_(B, C0)),
+    ->  retractall(max_top_(_, _)),
+        retract(band_count_(B, C0)),
         (   C0 > 1 -> C is C0 - 1, assertz(band_count_(B, C)) ; true )
     ;   true
     ).
