@@ -56,7 +56,7 @@
 :- dynamic
     obj_/6,         % obj_(Name, Seq, Loc, Ori, Feat, Attrs); Seq orders the listing
     cells_/2,       % cells_(Name, Keys): the grid cells its footprint meets
-    cell_/2,        % cell_(Key, Name)
+    cell_/3,        % cell_(Key, Seq, Name): Name (listed Seq-th) meets the cell
     big_/1,         % big_(Name): meets too many cells to list; always near
     arm_/1,         % arm(Loc, Ori) or arm(unknown)
     held_/1,        % the held object's name, or nothing
@@ -118,14 +118,14 @@ replace(w(Os, Arm, H)) :-
     changed(world(w(Os, Arm, H))).
 
 clear :-
-    retractall(obj_(_,_,_,_,_,_)), retractall(cells_(_,_)), retractall(cell_(_,_)),
+    retractall(obj_(_,_,_,_,_,_)), retractall(cells_(_,_)), retractall(cell_(_,_,_)),
     retractall(big_(_)), retractall(arm_(_)), retractall(held_(_)),
     retractall(band_(_,_,_)), retractall(band_count_(_,_)), retractall(max_top_(_,_)).
 
 add_obj(obj(N, L, O, F, A)) :-
     flag(world_store_seq, S0, S0 + 1), S is S0 + 1,
     assertz(obj_(N, S, L, O, F, A)),
-    (   held_(N) -> true ; register(N, L, O, F) ).
+    (   held_(N) -> true ; register(N, S, L, O, F) ).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Looking up
@@ -156,22 +156,25 @@ world_store_held(H) :- held_(H).
 %   objects and places.
 world_store_near(Names, Regions, w(Os, Arm, H)) :-
     held_(H), arm_(Arm),
-    (   regions_names(Regions, Ns0, Ns1)
-    ->  findall(N, big_(N), Ns1, Names),
-        sort([H|Ns0], Ns),
-        findall(S-obj(N,L,O,F,A), ( member(N, Ns), obj_(N, S, L, O, F, A) ), Ps),
-        keysort(Ps, Ps1),
-        pairs_values(Ps1, Os)
+    (   regions_names(Regions, SNs0, SNs1)
+    ->  findall(S-N, ( ( member(N, [H|Names]) ; big_(N) ), obj_(N, S, _, _, _, _) ), SNs1),
+        sort(SNs0, SNs),                        % the world's order, each once
+        near_objects(SNs, Os)
     ;   world_store_world(w(Os, _, _))         % a region too big to list
     ).
 
-%   The names filed in the cells the regions meet, as a difference list;
-%   fails when a region meets too many cells.
+near_objects([], []).
+near_objects([S-N|SNs], [obj(N,L,O,F,A)|Os]) :-
+    obj_(N, S, L, O, F, A), !,
+    near_objects(SNs, Os).
+
+%   Seq-Name of the objects filed in the cells the regions meet, as a
+%   difference list; fails when a region meets too many cells.
 regions_names([], Ns, Ns).
 regions_names([R|Rs], Ns0, Ns) :-
     region_range(R, IX0, IX1, IY0, IY1),
-    findall(N, ( between(IX0, IX1, IX), between(IY0, IY1, IY),
-                 K is IX * 1000003 + IY, cell_(K, N) ), Ns0, Ns1),
+    findall(S-N, ( between(IX0, IX1, IX), between(IY0, IY1, IY),
+                   K is IX * 1000003 + IY, cell_(K, S, N) ), Ns0, Ns1),
     regions_names(Rs, Ns1, Ns).
 
 region_range(box(X0,X1,Y0,Y1,_,_), IX0, IX1, IY0, IY1) :- !,
@@ -220,7 +223,7 @@ world_store_set_held(H) :-
     (   H0 == H -> true
     ;   retractall(held_(_)), assertz(held_(H)),
         unregister(H),
-        (   obj_(H0, _, L, O, F, _) -> register(H0, L, O, F) ; true ),
+        (   obj_(H0, S, L, O, F, _) -> register(H0, S, L, O, F) ; true ),
         changed(held(H))
     ).
 
@@ -236,7 +239,7 @@ world_store_update(N, G) :-
     assertz(obj_(N1, S, L, O, F, A)),
     (   N1 == N, F == F0, O == O0, L == L0 -> true
     ;   held_(N) -> true                    % the held part is in no cell
-    ;   unregister(N), register(N1, L, O, F)
+    ;   unregister(N), register(N1, S, L, O, F)
     ),
     (   N1 \== N -> changed(renamed(N, N1)) ; true ),
     (   F == F0, A == A0 -> changed(at(N1, L, O)) ; changed(obj(N1, L, O, F, A)) ).
@@ -253,19 +256,19 @@ world_store_remove(N) :-
     ;   true
     ).
 
-register(N, L, O, F) :-
+register(N, S, L, O, F) :-
     box_at(F, O, L, Box),
     file_top(N, Box),
     (   box_keys(Box, Keys)
     ->  assertz(cells_(N, Keys)),
-        forall(member(K, Keys), assertz(cell_(K, N)))
+        forall(member(K, Keys), assertz(cell_(K, S, N)))
     ;   assertz(big_(N))
     ).
 
 unregister(N) :-
     unfile_top(N),
     (   retract(cells_(N, Keys))
-    ->  forall(member(K, Keys), retract(cell_(K, N)))
+    ->  forall(member(K, Keys), retract(cell_(K, _, N)))
     ;   retractall(big_(N))
     ).
 
