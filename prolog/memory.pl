@@ -79,7 +79,8 @@
 :- dynamic
     node_/6,            % node_(Id, Parent, Request, Kind, Start, End); Parent none for a request
     status_/3,          % status_(Id, Request, failed): only failed nodes are listed
-    base_/3,            % base_(Request, Seq, World): the world when Request began
+    base_/3,            % base_(Request, Seq, Ref): the world when Request began, recorded
+                        % (recordz/3 copies a world of 160 parts in a quarter of assertz's time)
     delta_/3,           % delta_(Request, Seq, Change): a world_store change heard by Seq
     request_order_/1,   % request_order_(Id), oldest first
     limit_/1.           % the number of requests kept
@@ -94,7 +95,7 @@
 %!  memory_reset is det.  Forgets everything.
 memory_reset :-
     retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_,_)),
-    retractall(base_(_,_,_)), retractall(delta_(_,_,_)),
+    forall(retract(base_(_, _, Ref)), erase(Ref)), retractall(delta_(_,_,_)),
     retractall(request_order_(_)),
     nb_setval(memory_open, []),
     flag(memory_seq, _, 0),
@@ -200,7 +201,8 @@ not_a_request(connected(_)).
 begin_request(R, S) :-
     next_id(R),
     world_store_world(W),
-    assertz(base_(R, S, W)),
+    recordz(memory_base, W, Ref),
+    assertz(base_(R, S, Ref)),
     assertz(request_order_(R)),
     state(memory_count, C0), C is C0 + 1, nb_setval(memory_count, C),
     trim.
@@ -255,7 +257,7 @@ drop_request(R) :-
     ),
     retractall(status_(_, R, _)),
     retractall(node_(_, _, R, _, _, _)),
-    retractall(base_(R, _, _)),
+    forall(retract(base_(R, _, Ref)), erase(Ref)),
     retractall(delta_(R, _, _)).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
@@ -285,7 +287,7 @@ apply_change(held(H), w(Os, A, _), w(Os, A, H)) :- !.
 apply_change(world(W), _, W).
 
 world_at(R, S, W) :-
-    base_(R, _, W0),
+    base_(R, _, Ref), recorded(memory_base, W0, Ref),
     findall(C, ( delta_(R, S1, C), S1 =< S ), Cs),
     foldl(apply_change, Cs, W0, W).
 

@@ -125,7 +125,10 @@ bench_miclog :-
    bench runs Appendix A's assemble in cells of 5 to 160 parts (the three
    parts, and 0.5 in cubes on a grid away from the task's paths), so the
    task and its 41 motions are the same and only the cell grows.  Each
-   figure is the median of several runs, wall time with output silenced.
+   figure is the median of several runs, wall time with output silenced;
+   the garbage the setup made (a cell of 160 parts is built and stored
+   before every run) is collected before the clock starts, so that it is
+   not billed to the task's motions.
    - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - */
 
 :- dynamic motion_seen/3.
@@ -161,7 +164,9 @@ replay_motion(m(K, To, H), H0, H) :-
 
 median_ms(N, Setup, Goal, Ms) :-
     numlist(1, N, Is),
-    maplist([_, T]>>( call(Setup), get_time(W0),
+    maplist([_, T]>>( call(Setup),
+                      garbage_collect, garbage_collect_clauses,   % the setup's garbage is not the task's
+                      get_time(W0),
                       ( with_output_to(string(_), Goal) -> true ; throw(bench_failed(Goal)) ),
                       get_time(W1), T is (W1 - W0) * 1000 ), Is, Ts),
     msort(Ts, Sorted), length(Sorted, L), M is L // 2, nth0(M, Sorted, Ms).
