@@ -92,8 +92,11 @@
 :- use_module(render).
 %   Loaded when first used (a world file, a picture): half of the
 %   planner's start-up was loading them, and most sessions need neither.
+%   robot.pl (CALC) is small and every motion needs it: loaded now (it
+%   loads calc.so itself when first asked).
 :- autoload(worldfile, [worldfile_load/2, worldfile_load/3]).
-:- autoload(svg, [cell_svg/1]).  % the arm included: svg.pl loads robot.pl
+:- autoload(svg, [cell_svg/1]).
+:- use_module(robot, []).
 
 :- dynamic
     setting/2,              % speed, auto_answer, safe_placement, connected, port
@@ -384,7 +387,7 @@ simple_problem(Pt, Why) :-
 robot_loaded :-
     (   robot_state(S) -> S == loaded
     ;   planner_dir(D),
-        directory_file_path(D, 'robot.pl', F),
+        atomic_list_concat([D, '/robot.pl'], F),  % not filesex: its predicate_options cost 20 ms
         (   exists_file(F),
             catch(( use_module(F), robot:robot_available ), E,
                   ( print_message(warning, E), fail ))

@@ -65,7 +65,7 @@ calc_candidate(Lib) :-
     source_file(robot:robot_available, File),
     file_directory_name(File, Dir),
     member(Rel, ['../calc/calc.so', '../../../lib/rvg/calc.so']),
-    directory_file_path(Dir, Rel, Lib0),
+    atomic_list_concat([Dir, '/', Rel], Lib0),   % not filesex: its predicate_options cost 20 ms
     absolute_file_name(Lib0, Lib),
     exists_file(Lib).
 calc_candidate(foreign(calc)).
