@@ -241,7 +241,7 @@ frame_items_(act, Ws, Q, Q, Is) :- !,
     foldl(act_word, Ws, Is, []).
 frame_items_(q, Ws, _, true, [q(QW)|Is]) :- !,
     (   Ws = [W0|Rest], word_attr(W0, q, QW0) -> QW = QW0 ; QW = what, Rest = Ws ),
-    exclude([w(_,_,_,P,_)]>>memberchk(P, ['COP', 'ATTACH_Q']), Rest, NPWs),
+    exclude(copula_word, Rest, NPWs),
     (   member(w(_,_,_,'NOUN',_), NPWs) -> Is0 = [qnp(NPWs)] ; Is0 = [] ),
     (   member(W1, Ws), word_attr(W1, tense, past) -> Is = [past|Is0] ; Is = Is0 ).
 frame_items_(np, Ws, Q, Q, Is) :- !, prt_items(Ws, Ps), Is = [np(Ws)|Ps].
@@ -266,8 +266,13 @@ frame_items_(claim, [W|_], _, true, Is) :- !,
     ( word_attr(W, claim, past) -> Is = [claim(past)] ; Is = [claim] ).
 frame_items_(there, _, Q, Q, [there]) :- !.
 frame_items_(pred, Ws, Q, Q, [pred(As)]) :- !,
-    foldl([w(_,_,_,_,A), As0, As1]>>append(As0, A, As1), Ws, [], As).
+    foldl(word_attrs_append, Ws, [], As).
 frame_items_(_, Ws, Q, Q, Is) :- prt_items(Ws, Is).
+
+/* Named helpers, not yall lambdas: a lambda is copied at every call (the
+   planner's request path made 17 such copies a request; issue 11). */
+copula_word(w(_,_,_,P,_)) :- memberchk(P, ['COP', 'ATTACH_Q']).
+word_attrs_append(w(_,_,_,_,A), As0, As) :- append(As0, A, As).
 
 act_word(w(Tok, _, _, 'VERB', As), [verb(T, Tok)|Is], Is) :- !,
     ( memberchk(task-T0, As) -> T = T0 ; T = none ).
@@ -292,7 +297,9 @@ coordinate(Tok, [X,Y,Z]) :-
     atom_codes(Tok, Cs),
     append([0'[|Body], [0']], Cs),
     split_string(Body, ",", " ", Parts),
-    maplist([S, N]>>number_string(N, S), Parts, [X,Y,Z]).
+    maplist(string_number, Parts, [X,Y,Z]).
+
+string_number(S, N) :- number_string(N, S).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Noun phrases
@@ -424,12 +431,17 @@ leading_negs([neg|Is0], Is, true) :- !, leading_negs(Is0, Is, _).
 leading_negs(Is, Is, false).
 
 command_forms(Items, Neg, Forms) :-
-    partition([I]>>(I = verb(_,_) ; I = prt(_)), Items, VIs, Rest),
+    partition(verb_or_particle, Items, VIs, Rest),
     (   member(verb(T, V), VIs) -> true ; T = none, V = '' ),
     findall(P, member(prt(P), VIs), Prts),
     phrase(args(Args), Rest),
     gap_split(Args, Argss),
-    maplist([As, command(T, V, Prts, Neg, As)]>>true, Argss, Forms).
+    maplist(command_form(T, V, Prts, Neg), Argss, Forms).
+
+verb_or_particle(verb(_,_)).
+verb_or_particle(prt(_)).
+
+command_form(T, V, Prts, Neg, As, command(T, V, Prts, Neg, As)).
 
 %   A clause whose PP object list "B and C" is followed by another PP is
 %   gapping: "put A on B and C on D" is "put A on B" and "put C on D".
@@ -592,8 +604,12 @@ target_candidates(W, T, Depth, Bs) :-
 
 np_candidates(W, NP, Depth, Ns) :-
     world_objects(W, All),
-    include([N]>>np_matches(W, NP, N, Depth), All, Ns0),
+    include(np_matches_(W, NP, Depth), All, Ns0),
     (   np_prop(NP, sup(M, Dir)) -> superlative(W, M, Dir, Ns0, Ns) ; Ns = Ns0 ).
+
+np_matches_(W, NP, Depth, N) :- np_matches(W, NP, N, Depth).
+in_world(W, N) :- world_object(W, N, _, _, _).
+mods_hold(W, Mods, N) :- forall(member(M, Mods), mod_holds(W, M, N, 0)).
 
 %!  denote(+W, +D, +NP, -Ref) is det.
 %
@@ -602,20 +618,20 @@ np_candidates(W, NP, Depth, Ns) :-
 denote(W, d(It, Chosen), NP, Ref) :-
     (   np_prop(NP, pron(it))
     ->  (   it_name(It, N), world_object(W, N, _, _, _) -> Ref = one(N)
-        ;   It = set(Ns0), include([N]>>world_object(W, N, _, _, _), Ns0, Ns), Ns = [_, _|_]
+        ;   It = set(Ns0), include(in_world(W), Ns0, Ns), Ns = [_, _|_]
         ->  (   member(N, Chosen), memberchk(N, Ns) -> Ref = one(N)
             ;   Ref = which(part, Ns)      % "it" after an answer naming several: which?
             )
         ;   Ref = no_it
         )
     ;   np_prop(NP, pron(them))
-    ->  (   It = set(Ns0), include([N]>>world_object(W, N, _, _, _), Ns0, Ns), Ns \== []
+    ->  (   It = set(Ns0), include(in_world(W), Ns0, Ns), Ns \== []
         ->  Ref = set(Ns)
         ;   Ref = no_them
         )
     ;   np_prop(NP, pron(any))              % "anything which supports a pyramid"
     ->  world_objects(W, Ns0), NP = np(_, Mods),
-        include([N]>>forall(member(M, Mods), mod_holds(W, M, N, 0)), Ns0, Ns),
+        include(mods_hold(W, Mods), Ns0, Ns),
         Ref = set(Ns)
     ;   np_prop(NP, pron(nothing))
     ->  Ref = set([])
@@ -650,9 +666,11 @@ compared(W, It, NP, Ns0, Ns) :-
         ;   relation_text(Rel, RT), atomic_list_concat([Cmp|_], ' ', RT),
             upcase_first(Cmp, C), refuse('~w than what? Say, for example, "a part ~w part1".', [C, RT])
         ),
-        include([N]>>relation_holds(W, Rel, N, Ref), Ns0, Ns)
+        include(holds_with(W, Rel, Ref), Ns0, Ns)
     ;   Ns = Ns0
     ).
+
+holds_with(W, Rel, Ref, N) :- relation_holds(W, Rel, N, Ref).
 
 denote_(W, NP, [], _, Ref) :- !,
     (   np_prop(NP, noun(S)), defined_noun(S, S1, stack(_))
@@ -931,7 +949,9 @@ part(W, D, NP, N) :-
 objects(Args, NPs) :- ( memberchk(obj(NPs0), Args) -> NPs = NPs0 ; NPs = [] ).
 first_object(Args, NP) :- objects(Args, [NP|_]).
 
-pps(Args, PPs) :- include([A]>>(A = pp(_, _)), Args, PPs0), fold_top_of(PPs0, PPs).
+pps(Args, PPs) :- include(is_pp, Args, PPs0), fold_top_of(PPs0, PPs).
+
+is_pp(pp(_, _)).
 
 %   "to the top of X" is "on X".
 fold_top_of([pp(_, nps([T])), pp(of, O)|Ps], [pp(on, O)|Rs]) :-
