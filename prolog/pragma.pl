@@ -1227,11 +1227,24 @@ picture_goal(T, Args, F, Out) :-
     ).
 
 parts(W, D, NPs, Ns) :-
-    foldl([NP, Ns0, Ns1]>>( denote(W, D, NP, Ref),
-                            ( Ref = set(S) -> true ; ref_one(Ref, N, P), ( P == none -> S = [N] ; stop(P) ) ),
-                            append(Ns0, S, Ns1) ),
-          NPs, [], Ns0),
+    foldl(denoted_parts(W, D), NPs, [], Ns0),
     list_to_set(Ns0, Ns).
+
+denoted_parts(W, D, NP, Ns0, Ns) :-
+    denote(W, D, NP, Ref),
+    ( Ref = set(S) -> true ; ref_one(Ref, N, P), ( P == none -> S = [N] ; stop(P) ) ),
+    append(Ns0, S, Ns).
+
+%   N is what a question asks for: it matches the subject and the
+%   predicate noun phrase (either may be none) and the predicates hold.
+answers_question(W, D, SNP, PNP, Preds, N) :-
+    ( SNP == none -> true ; np_matches(W, SNP, N, 0) ),
+    ( PNP == none -> true ; np_matches(W, PNP, N, 0) ),
+    preds_hold(W, D, Preds, N).
+
+%   The names NP stands for, after those found so far.
+np_names_append(W, D, NP, Ns0, Ns) :-
+    np_names(W, D, NP, Ms), append(Ns0, Ms, Ns).
 
 integer_value(V, N) :- number(V), V =:= truncate(V), N is truncate(V).
 tidy_number(V, N) :- ( integer_value(V, N0) -> N = N0 ; N = V ).
@@ -1271,9 +1284,11 @@ pp_point(_, _, _, _) :- refuse('Where?').
 %   (trying the destination from the last PP backwards) is taken.  A name
 %   with a modifier is checked like any other phrase: "pick up part1 on
 %   part3" says that part1 is not on part3.
+from_or_of(pp(P, _)) :- memberchk(P, [from, of]).
+
 put_command(T, Prts, Args, W, D, Out, Focus) :-
     objects(Args, Os), pps(Args, PPs0),
-    exclude([pp(P, _)]>>memberchk(P, [from, of]), PPs0, PPs),
+    exclude(from_or_of, PPs0, PPs),
     (   Os = [_, _|_]
     ->  multiple_objects(T, Os, PPs)
     ;   true
@@ -1343,7 +1358,7 @@ reading_denotes(reading(Os, Dest), W, D) :-
 
 put_reading_outcome(T, _, _, reading(Os, Dest), W, D, Out, set(Ns)) :-
     Os = [_|_],
-    foldl([NP, Ns0, Ns1]>>( np_names(W, D, NP, Ms), append(Ns0, Ms, Ns1) ), Os, [], Ns),
+    foldl(np_names_append(W, D), Os, [], Ns),
     Ns = [_, _|_], !,
     plural_put(T, Ns, Dest, W, D, Out).
 put_reading_outcome(T, Prts, Args, reading(Os, Dest), W, D, Out, A) :-
@@ -1507,7 +1522,7 @@ statement([NP], [ving(own)|Items], W, D, Out, Focus) :-
     (   phrase(nps(ONPs0), Items, Rest), attach_pps(ONPs0, Rest, ONPs) -> true
     ;   refuse('What do you own?')
     ),
-    foldl([O, A0, A]>>( np_names(W, D, O, Ms), append(A0, Ms, A) ), ONPs, [], Ns),
+    foldl(np_names_append(W, D), ONPs, [], Ns),
     own_goals(Ns, Gs), Out = seq([goals(Gs), answer('I understand.')]), set_focus(Ns, Focus).
 statement([NP], [neg, ving(own)|Items], W, D, Out, Focus) :-      % "I don't own ..."
     np_prop(NP, pron(me)), !,
@@ -1885,9 +1900,7 @@ answer_question(Q, QNP, Subj, Preds, _, W, D, answer(T), Focus) :-
         %   predicate too
         ( QNP \== none, Subj = [PNP|_] -> true ; PNP = none ),
         world_objects(W, All),
-        include([N]>>( ( SNP == none -> true ; np_matches(W, SNP, N, 0) ),
-                       ( PNP == none -> true ; np_matches(W, PNP, N, 0) ),
-                       preds_hold(W, D, Preds, N) ), All, Ns),
+        include(answers_question(W, D, SNP, PNP, Preds), All, Ns),
         names_text(Ns, ' and ', NT),
         (   Q == how
         ->  count_text(Ns, T), set_focus(Ns, Focus)
@@ -2112,10 +2125,12 @@ odd_question(Clause, 'I don''t understand the question.') :-
     \+ ( memberchk(prt-P, As), memberchk(P, [now, then]) ),       % times, not particles
     \+ ( member(frame(act, AWs), Clause), member(w(_,_,_,'VING',_), AWs) ).
 
+neg_or_start(I) :- ( I == neg ; I == prt(start) ), !.
+
 %   past_clause(+Clause, +W, +D0, -D, -Outcome) is semidet.
 past_clause(Clause, W, D0, D, Out) :-
     clause_items(Clause, Items0),
-    exclude([I]>>( I == neg ; I == prt(start) ), Items0, Items),
+    exclude(neg_or_start, Items0, Items),
     past_items(Items),
     (   catch(past_form(Items, W, D0, Out0, Focus), stop(Out1), ( Out0 = Out1, Focus = keep ))
     ->  (   Out0 = ask(create(N)) -> format(atom(T), "There is no ~w in the world.", [N]), Out = error(T)

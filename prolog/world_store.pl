@@ -298,8 +298,8 @@ highest_top(Ex, Top) :-
     findall(B, band_count_(B, _), Bs0),
     sort(0, @>=, Bs0, Bs),
     (   member(B, Bs),
-        aggregate_all(max(T), ( band_(B, N, T), N \== Ex ), Max)
-    ->  Top is max(0, Max)
+        findall(T, ( band_(B, N, T), N \== Ex ), [T0|Ts])   % not aggregate_all: library(aggregate)
+    ->  max_list([0, T0|Ts], Top)                         % would load from source at the first motion
     ;   Top = 0
     ).
 
