@@ -21,6 +21,9 @@
             ask_reader/1                  % -Reader
           ]).
 
+:- use_module(library(lists), [reverse/2]).
+:- autoload(library(readutil), [read_line_to_string/2]).
+
 :- meta_predicate ask_rehearsal(+, 0, -), ask_with_answers(+, 0), ask_set_reader(2).
 
 :- dynamic recording/1, scripted/1, reader/1.

@@ -49,6 +49,7 @@
 :- set_prolog_flag(optimise, true).   % arithmetic compiled, for this file (issue 11)
 :- use_module(library(apply)).
 :- use_module(library(lists)).
+:- use_module(library(pairs)).
 :- use_module(world).
 
 :- meta_predicate world_store_update(+, 2), world_store_listen(1).

@@ -219,7 +219,9 @@ void rvg_plan_close(void)
 {
   if (started && web_on) call_pred("web", "web_stop", 0, 0, NULL, 0);
   web_on = 0;
-  if (started) { Sflush(Suser_output); PL_cleanup(0); }
+  /* The process ends next: halt hooks run and streams are closed, but the
+  ** clauses and atoms are not freed one by one (a few ms of every run). */
+  if (started) { Sflush(Suser_output); PL_cleanup(PL_CLEANUP_NO_RECLAIM_MEMORY); }
   started = 0;
   free(plan_dir);
   plan_dir = NULL;
