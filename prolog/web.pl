@@ -324,6 +324,9 @@ arm_dict(W, _{known: false, point: null, links: null, holding: HD}) :-
 
 held_json(W, H) :-
     world_held(W, H0),
+    name_json(H0, H).
+
+name_json(H0, H) :-
     (   H0 == nothing -> H = null ; atom_string(H0, H) ).
 
 point_dict(p(X,Y,Z,P,R,G), _{x:X, y:Y, z:Z, pitch:P, roll:R, grip:G}).
@@ -450,7 +453,7 @@ motion_dict(From, To, _{type: "motion", kind: Kind, from: FD, to: TD, held: HD,
                         frames: Frames, duration_ms: Ms}) :-
     point_dict(From, FD), point_dict(To, TD),
     motion_kind(From, To, Kind),
-    current_world(W), held_json(W, HD),
+    holding(H0), name_json(H0, HD),                  % not the whole world per motion
     motion_frames(From, To, Frames),
     length(Frames, NF),
     (   ms_per_frame_(MPF) -> true ; MPF = 40 ),
