@@ -176,8 +176,35 @@ static int parse_production(loader *L)
   return 1;
 }
 
+static unsigned name_hash(const char *t)
+{
+  unsigned h = 2166136261u;          /* FNV-1a */
+  for (; *t; t++) h = (h ^ (unsigned char)*t) * 16777619u;
+  return h;
+}
+
+/* The production-name table: a lexicon names a production in every
+** item of every entry, so a linear scan made loading quadratic. */
+static void hash_names(rvg_grammar *g)
+{
+  int size = 16;
+  while (size < 2 * g->nprod + 1) size *= 2;
+  int *t = calloc((size_t)size, sizeof *t);
+  free(g->pslot);
+  g->pslot = t;
+  g->pslots = t ? size : 0;
+  g->pcount = t ? g->nprod : -1;
+  for (int i = 0; t && i < g->nprod; i++) {
+    unsigned k = name_hash(g->prod[i].name) & (unsigned)(size - 1);
+    while (t[k] && strcmp(g->prod[t[k] - 1].name, g->prod[i].name) != 0)
+      k = (k + 1) & (unsigned)(size - 1);
+    if (!t[k]) t[k] = i + 1;           /* the first of a name wins */
+  }
+}
+
 void rvg_syn_refresh(rvg_grammar *g)
 {
+  hash_names(g);
   for (int i = 0; i < g->nprod; i++) {
     rvg_prod *p = &g->prod[i];
     p->lexes = 0;
@@ -295,11 +322,18 @@ void rvg_syn_free(rvg_grammar *g)
   free_names(g->role, g->nrole);
   free(g->defcond);
   free(g->init);
+  free(g->pslot);
   free(g);
 }
 
 int rvg_syn_find(const rvg_grammar *g, const char *name)
 {
+  if (g->pslot && g->pcount == g->nprod) {
+    unsigned mask = (unsigned)g->pslots - 1, k = name_hash(name) & mask;
+    for (; g->pslot[k]; k = (k + 1) & mask)
+      if (strcmp(g->prod[g->pslot[k] - 1].name, name) == 0) return g->pslot[k] - 1;
+    return -1;
+  }
   for (int i = 0; i < g->nprod; i++)
     if (strcmp(g->prod[i].name, name) == 0) return i;
   return -1;

@@ -50,6 +50,12 @@ typedef struct rvg_grammar {
                                         defaultcond, boundaries, productions,
                                         initfinal (each NULL if none) */
   char *tail;                        /* comments after the last line */
+  int *pslot;                        /* production names hashed: the first
+                                        index with a name + 1 per slot, 0
+                                        free (open addressing), or NULL */
+  int pslots;                        /* its size (a power of two) */
+  int pcount;                        /* nprod when it was built (else the
+                                        table is stale: names are scanned) */
 } rvg_grammar;
 
 /* Where loader warnings go (NULL = stderr) and a switch to mute them. */
@@ -70,7 +76,8 @@ int rvg_syn_feature(const rvg_grammar *g, const char *name);
 int rvg_syn_write(const rvg_grammar *g, const char *path, char *err, size_t errsize);
 /* The same text to an open stream. */
 void rvg_syn_print(const rvg_grammar *g, FILE *f);
-/* Recompute init and lexes after the editor changed productions. */
+/* Recompute init, lexes and the name table after the editor changed
+** productions. */
 void rvg_syn_refresh(rvg_grammar *g);
 /* A fresh vector of the grammar's width (all ?), or NULL. */
 rvg_word *rvg_syn_newvec(const rvg_grammar *g);
