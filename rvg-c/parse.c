@@ -364,7 +364,7 @@ void rvg_sentence_free(rvg_sentence *s)
 static const rvg_event start_event = { NULL, RVG_EV_START, -1, -1, -1, 0, NULL };
 
 /* Length this event adds to the trace. */
-static size_t ev_len(const rvg_parser *p, const rvg_sentence *s, int kind,
+static inline size_t ev_len(const rvg_parser *p, const rvg_sentence *s, int kind,
                      int prod, int word)
 {
   switch (kind) {
@@ -376,7 +376,7 @@ static size_t ev_len(const rvg_parser *p, const rvg_sentence *s, int kind,
   }
 }
 
-static const rvg_event *ev_push(rvg_parser *p, const rvg_sentence *s,
+static inline const rvg_event *ev_push(rvg_parser *p, const rvg_sentence *s,
                                 const rvg_event *prev, int kind, int prod,
                                 int word, int entry, const rvg_word *fsem)
 {
@@ -541,8 +541,9 @@ int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
   for (int i = 0; x && i < x->n; i++) tot += (size_t)x->e[i].nprod;
   p->same = malloc(sizeof(int) * (tot ? tot : 1));
   p->sameat = malloc(sizeof(int) * (size_t)(x && x->n > 0 ? x->n : 1));
+  p->econd = malloc(sizeof(rvg_word) * 2 * (size_t)g->nw * (tot ? tot : 1));
   if (!p->arena || !p->scratch[0] || !p->scratch[1] || !p->plen || !p->psem ||
-      !p->same || !p->sameat) { rvg_parse_free(p); return -1; }
+      !p->same || !p->sameat || !p->econd) { rvg_parse_free(p); return -1; }
   tot = 0;
   for (int i = 0; x && i < x->n; i++) {
     const rvg_entry *e = &x->e[i];
@@ -551,9 +552,13 @@ int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
       int j = k - 1;
       while (j >= 0 && e->prod[j] != e->prod[k]) j--;
       p->same[tot + (size_t)k] = j;
+      rvg_vec_copy(p->econd + (tot + (size_t)k) * 2 * (size_t)g->nw, g->prod[e->prod[k]].cond, g->nw);
     }
     tot += (size_t)e->nprod;
   }
+  p->lw = 1;
+  for (int i = 0; x && i < x->n; i++)
+    if ((x->e[i].nprod + 63) / 64 > p->lw) p->lw = (x->e[i].nprod + 63) / 64;
   for (int i = 0; i < g->nprod; i++) {
     const rvg_prod *q = &g->prod[i];
     p->plen[i] = (int)strlen(q->name);
@@ -574,6 +579,8 @@ void rvg_parse_free(rvg_parser *p)
   free(p->resume);
   free(p->same);
   free(p->sameat);
+  free(p->econd);
+  p->econd = NULL;
   p->same = p->sameat = NULL;
   p->arena = NULL;
   p->plen = NULL;
@@ -597,7 +604,7 @@ static rvg_word *vdup(rvg_parser *p, const rvg_word *v, int nw)
 /* Does production pr, lexing entry en, pass its semantic test on a path
 ** whose current frame has semantics fsem?  A production that opens a
 ** frame before it lexes starts from an all-? frame and always passes. */
-static int sem_ok(const rvg_parser *p, int pr, int en, const rvg_word *fsem)
+static inline int sem_ok(const rvg_parser *p, int pr, int en, const rvg_word *fsem)
 {
   const rvg_entry *e = &p->x->e[en];
   if (!p->psem[pr] || !e->sem || !fsem) return 1;
@@ -605,16 +612,21 @@ static int sem_ok(const rvg_parser *p, int pr, int en, const rvg_word *fsem)
 }
 
 /* The frame semantics after lexing entry en into a frame with fsem. */
-static const rvg_word *sem_after(rvg_parser *p, int en, const rvg_word *fsem)
+static const rvg_word *sem_merge(rvg_parser *p, const rvg_entry *e, const rvg_word *fsem)
 {
-  const rvg_entry *e = &p->x->e[en];
-  if (!e->sem) return fsem;
   rvg_word *v = arena_alloc(p->arena, sizeof(rvg_word) * 2 * (size_t)p->x->snw);
   if (!v) return NULL;
   if (fsem) rvg_vec_copy(v, fsem, p->x->snw);
   else rvg_vec_clear(v, p->x->snw);
   rvg_vec_change(v, e->sem, p->x->snw);
   return v;
+}
+
+/* (Inline: most entries have no semantics.) */
+static inline const rvg_word *sem_after(rvg_parser *p, int en, const rvg_word *fsem)
+{
+  const rvg_entry *e = &p->x->e[en];
+  return e->sem ? sem_merge(p, e, fsem) : fsem;
 }
 
 static void trace_line(rvg_parser *p, const rvg_sentence *s, const char *what,
@@ -647,35 +659,70 @@ static void trace_line(rvg_parser *p, const rvg_sentence *s, const char *what,
 /* -------------------------------------------------- backtracking strategy */
 
 typedef struct bstate {
-  rvg_word *vec;                     /* the CSSR */
+  rvg_word *vec;                     /* the CSSR (this state's own buffer) */
   int word;                          /* current token */
   int entry;                         /* which of its lexicon entries */
-  int *list;                         /* copy of that entry's productions */
-  int nlist;                         /* how many remain */
-  int scan;                          /* scan position */
+  const int *list;                   /* that entry's productions (the
+                                        lexicon's own list, not a copy) */
+  rvg_word *left;                    /* which of them remain: bit i for
+                                        list[i] (p->lw words, own buffer) */
+  int nlist;                         /* list's length */
+  int scan;                          /* the next position looked at */
   const rvg_event *ev;               /* trace and CPSR so far */
 } bstate;
 
-static int load_list(rvg_parser *p, const rvg_sentence *s, bstate *st)
+/* The first position from `from` on whose production remains, or -1.
+** Removing a fired production clears its bit, so the ones left keep
+** their order, as the reference's list copy with the fired one cut out. */
+static inline int next_left(const bstate *st, int from)
+{
+  if (from >= st->nlist) return -1;
+  if (st->nlist <= 64) {             /* one word: every robot entry */
+    rvg_word m = st->left[0] & (~(rvg_word)0 << from);
+    return m ? __builtin_ctzll(m) : -1;
+  }
+  for (int w = from >> 6; w << 6 < st->nlist; w++) {
+    rvg_word m = st->left[w];
+    if (w == from >> 6) m &= ~(rvg_word)0 << (from & 63);
+    if (m) return (w << 6) + __builtin_ctzll(m);
+  }
+  return -1;
+}
+
+/* Start on the current entry's productions, all of them left. */
+static void load_list(rvg_parser *p, const rvg_sentence *s, bstate *st)
 {
   const rvg_entry *e = &p->x->e[s->lk[st->word].idx[st->entry]];
-  st->list = arena_alloc(p->arena, sizeof(int) * (size_t)(e->nprod + 1));
-  if (!st->list) return -1;
-  if (e->nprod) memcpy(st->list, e->prod, sizeof(int) * (size_t)e->nprod);
+  st->list = e->prod;
   st->nlist = e->nprod;
+  st->scan = 0;
+  int w = 0;
+  for (; (w + 1) << 6 <= e->nprod; w++) st->left[w] = ~(rvg_word)0;
+  if (e->nprod & 63) st->left[w++] = ((rvg_word)1 << (e->nprod & 63)) - 1;
+  for (; w < p->lw; w++) st->left[w] = 0;
+}
+
+/* Give a state its own buffers (a CSSR and a mask of productions left). */
+static int state_init(rvg_parser *p, bstate *st)
+{
+  st->vec = arena_alloc(p->arena, sizeof(rvg_word) * 2 * (size_t)p->g->nw);
+  st->left = arena_alloc(p->arena, sizeof(rvg_word) * (size_t)p->lw);
+  if (!st->vec || !st->left) return -1;
+  st->list = NULL;
+  st->nlist = 0;
   st->scan = 0;
   return 0;
 }
 
-static int copy_state(rvg_parser *p, bstate *dst, const bstate *src)
+/* Copy a state into dst's own buffers. */
+static void copy_state(rvg_parser *p, bstate *dst, const bstate *src)
 {
-  int nw = p->g->nw;
+  rvg_word *vec = dst->vec, *left = dst->left;
   *dst = *src;
-  dst->vec = vdup(p, src->vec, nw);
-  dst->list = arena_alloc(p->arena, sizeof(int) * (size_t)(src->nlist + 1));
-  if (!dst->vec || !dst->list) return -1;
-  if (src->nlist) memcpy(dst->list, src->list, sizeof(int) * (size_t)src->nlist);
-  return 0;
+  dst->vec = vec;
+  dst->left = left;
+  rvg_vec_copy(vec, src->vec, p->g->nw);
+  for (int w = 0; w < p->lw; w++) left[w] = src->left[w];
 }
 
 static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
@@ -685,42 +732,41 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
   bstate st, *reg = NULL;
   int nres = 0;
   rvg_word *stm = vdup(p, g->init, nw);      /* RelClauseReg */
-  st.vec = vdup(p, g->init, nw);
-  if (!stm || !st.vec) return RVG_NOMEM;
+  if (!stm || state_init(p, &st) < 0) return RVG_NOMEM;
+  rvg_vec_copy(st.vec, g->init, nw);
   rvg_vec_clear(stm, nw);
   if (nb && !(reg = arena_alloc(p->arena, sizeof *reg * (size_t)nb))) return RVG_NOMEM;
+  for (int b = 0; b < nb; b++)
+    if (state_init(p, &reg[b]) < 0) return RVG_NOMEM;
   st.word = 0;
   st.entry = 0;
   st.ev = &start_event;
-  st.list = NULL;
-  st.nlist = 0;
-  st.scan = 0;
   p->furthest = &start_event;
   if (s->lk[0].n == 0) { p->unknown = 0; return RVG_UNKNOWN; }
   int first = 1, status = RVG_FAIL;
+  long steps = p->steps, budget = p->budget;   /* in registers */
   while (first || nres > 0) {
     if (!first) {                      /* resume the most recent register */
       int b = p->resume[--nres];
-      if (copy_state(p, &st, &reg[b]) < 0) { status = RVG_NOMEM; goto done; }
+      copy_state(p, &st, &reg[b]);
       if (p->trace) fprintf(p->trace, "  backtrack from %s\n", g->bound[b]);
     }
     first = 0;
     const rvg_lookup *lk = &s->lk[st.word];
-    while (st.entry < lk->n || st.scan < st.nlist) {
-      if (st.scan >= st.nlist) {
-        if (load_list(p, s, &st) < 0) { status = RVG_NOMEM; goto done; }
-      }
-      while (st.scan < st.nlist) {
-        int pr = st.list[st.scan];
-        const rvg_prod *q = &g->prod[pr];
-        int en = s->lk[st.word].idx[st.entry];
-        if (++p->steps > p->budget) { p->exhausted = 1; status = RVG_FAIL; goto done; }
-        if (!rvg_vec_match(st.vec, q->cond, nw) || !sem_ok(p, pr, en, st.ev->fsem)) {
-          st.scan++;
+    while (st.entry < lk->n || next_left(&st, st.scan) >= 0) {
+      if (next_left(&st, st.scan) < 0) load_list(p, s, &st);
+      int at;
+      while ((at = next_left(&st, st.scan)) >= 0) {
+        int pr = st.list[at];
+        int en = lk->idx[st.entry];
+        const rvg_word *cond = p->econd + ((size_t)p->sameat[en] + (size_t)at) * 2 * (size_t)nw;
+        if (++steps > budget) { p->exhausted = 1; status = RVG_FAIL; goto done; }
+        if (!rvg_vec_match(st.vec, cond, nw) || !sem_ok(p, pr, en, st.ev->fsem)) {
+          st.scan = at + 1;
           continue;
         }
-        memmove(st.list + st.scan, st.list + st.scan + 1, sizeof(int) * (size_t)(st.nlist - st.scan - 1));
-        st.nlist--;
+        const rvg_prod *q = &g->prod[pr];
+        st.left[at >> 6] &= ~((rvg_word)1 << (at & 63));
         st.scan = 0;
         int lexed = 0;
         for (int k = 0; k < q->nact && !lexed; k++) {
@@ -728,7 +774,7 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
           const rvg_event *ne = NULL;
           switch (a->kind) {
             case RVG_ACT_SAVE:
-              if (copy_state(p, &reg[a->arg], &st) < 0) { status = RVG_NOMEM; goto done; }
+              copy_state(p, &reg[a->arg], &st);
               if (nres == p->capres) {    /* kept from sentence to sentence */
                 int nc = p->capres ? p->capres * 2 : 16;
                 int *nr = realloc(p->resume, sizeof(int) * (size_t)nc);
@@ -779,7 +825,7 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
             }
             if (s->lk[st.word].n == 0) { p->unknown = st.word; status = RVG_UNKNOWN; goto done; }
             st.entry = 0;
-            if (load_list(p, s, &st) < 0) { status = RVG_NOMEM; goto done; }
+            load_list(p, s, &st);
             lk = &s->lk[st.word];
           }
         }
@@ -793,11 +839,12 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
       }
       st.entry++;
       st.scan = 0;
-      st.nlist = 0;
+      st.nlist = 0;                  /* nothing left: the next entry loads */
     }
     if (st.ev->tlen > p->furthest->tlen) p->furthest = st.ev;
   }
 done:
+  p->steps = steps;
   return status;
 }
 

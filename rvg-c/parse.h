@@ -95,8 +95,13 @@ typedef struct rvg_parser {
                                         the last j < i that is the same one,
                                         or -1 (entries' lists end to end) */
   int *sameat;                       /* where each entry's part of same starts */
+  rvg_word *econd;                   /* each entry's productions' conditions,
+                                        laid out as same (2 nw words each):
+                                        the scan reads them in a row */
   int *resume;                       /* backtracking: registers to resume */
   int capres;                        /* resume's size */
+  int lw;                            /* backtracking: words of a mask of the
+                                        productions left (the longest entry) */
   /* results of the last rvg_parse_run */
   int status;                        /* enum rvg_status */
   const rvg_event *path;             /* accepted path (RVG_OK) */
