@@ -126,14 +126,23 @@ int rvg_lex_rehash(rvg_lexicon *x)
       x->e[j].next = i;
     }
   }
+  /* each slot's three lookups, made once: a lookup points at one */
+  int *lists = malloc(sizeof(int) * (size_t)(3 * x->n + 1));
+  if (!lists) return -1;
+  free(x->lists);
+  x->lists = lists;
+  int at = 0;
+  static const int flag[3] = { 0, RVG_MORPH_NOUN | RVG_MORPH_VERB, RVG_MORPH_VERB };
+  for (int k = 0; k < size; k++) {
+    if (!t[k].key) continue;
+    for (int l = 0; l < 3; l++) {
+      t[k].list[l] = at;
+      t[k].nlist[l] = 0;
+      for (int i = t[k].first; i >= 0 && t[k].nlist[l] < 16; i = x->e[i].next)
+        if (flag[l] == 0 || (x->e[i].morph & flag[l])) { lists[at++] = i; t[k].nlist[l]++; }
+    }
+  }
   return 0;
-}
-
-/* The first entry spelled w (n bytes), or -1. */
-static int find_first(const rvg_lexicon *x, const char *w, size_t n)
-{
-  int k = rvg_lex_probe(x, w, n);
-  return k >= 0 ? x->word[k].first : -1;
 }
 
 static int find_macro(const rvg_lexicon *x, const char *name)
@@ -387,6 +396,7 @@ void rvg_lex_free(rvg_lexicon *x)
   for (int i = 0; i < x->nmacro; i++) { free(x->macro[i]); free(x->mbody[i]); }
   free(x->macro); free(x->mbody); free(x->mlen);
   free(x->word);
+  free(x->lists);
   free(x);
 }
 
@@ -397,14 +407,13 @@ const char *rvg_lex_attr(const rvg_entry *e, const char *key)
   return NULL;
 }
 
-/* Collect the entries from first on (a same-spelling chain) that allow
-** morphology flag m (0 = exact); returns how many were added. */
-static int collect(const rvg_lexicon *x, int first, int m, rvg_lookup *out)
+/* The lookup list l (RVG_LIST_*) of word-table slot k, if it has
+** entries; how many. */
+static int take(const rvg_lexicon *x, int k, int l, rvg_lookup *out)
 {
-  int added = 0;
-  for (int i = first; i >= 0 && out->n < 16; i = x->e[i].next)
-    if (m == 0 || (x->e[i].morph & m)) { out->idx[out->n++] = i; added++; }
-  return added;
+  if (k < 0 || !x->word[k].nlist[l]) return 0;
+  out->idx = x->lists + x->word[k].list[l];
+  return out->n = x->word[k].nlist[l];
 }
 
 static int is_number(const char *w)
@@ -457,18 +466,19 @@ static int is_file_word(const char *w)
   return sep && alnum;
 }
 
-/* Try stem = word (n bytes) minus cut chars plus add, for flag m. */
+/* Try stem = word (n bytes) minus cut chars plus add, for list l. */
 static int try_stem(const rvg_lexicon *x, const char *w, size_t n, size_t cut,
-                    const char *add, int m, const char *suffix, rvg_lookup *out)
+                    const char *add, int l, const char *suffix, rvg_lookup *out)
 {
   char stem[64];
   size_t k = strlen(add);
   if (n <= cut + 1 || n - cut + k >= sizeof stem) return 0;
   memcpy(stem, w, n - cut);
   memcpy(stem + (n - cut), add, k + 1);
-  if (!collect(x, find_first(x, stem, n - cut + k), m, out)) return 0;
-  memcpy(out->stem, stem, n - cut + k + 1);
-  snprintf(out->suffix, sizeof out->suffix, "%s", suffix);
+  int slot = rvg_lex_probe(x, stem, n - cut + k);
+  if (!take(x, slot, l, out)) return 0;
+  out->stem = x->e[x->word[slot].first].spelling;   /* the stem, NUL-ended */
+  out->suffix = suffix;
   return 1;
 }
 
@@ -479,18 +489,18 @@ static int ends(const char *w, size_t n, const char *suf)
   return n > k && memcmp(w + (n - k), suf, k) == 0;
 }
 
-/* Spelled entries of word (n bytes) whose exact spelling starts the
-** chain first (-1: none): exact, else through morphology. */
-static int lookup_spelled(const rvg_lexicon *x, const char *word, size_t n, int first,
+/* Spelled entries of word (n bytes) whose word-table slot is slot (-1:
+** none): exact, else through morphology. */
+static int lookup_spelled(const rvg_lexicon *x, const char *word, size_t n, int slot,
                           rvg_lookup *out)
 {
-  size_t k = n < sizeof out->stem ? n : sizeof out->stem - 1;
+  static const int no_entries[1] = { -1 };
+  out->idx = no_entries;
   out->n = 0;
-  out->suffix[0] = '\0';
-  memcpy(out->stem, word, k);
-  out->stem[k] = '\0';
-  if (collect(x, first, 0, out)) return out->n;
-  const int N = RVG_MORPH_NOUN, V = RVG_MORPH_VERB, NV = N | V;
+  out->stem = word;
+  out->suffix = "";
+  if (take(x, slot, RVG_LIST_ALL, out)) return out->n;
+  const int V = RVG_LIST_VERB, NV = RVG_LIST_MORPH;
   const char *w = word;
   if (ends(w, n, "ies") && try_stem(x, w, n, 3, "y", NV, "s", out)) return out->n;
   if (ends(w, n, "es") && try_stem(x, w, n, 2, "", NV, "s", out)) return out->n;
@@ -512,20 +522,26 @@ static int lookup_spelled(const rvg_lexicon *x, const char *word, size_t n, int 
 int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, size_t n,
                            rvg_lookup *out)
 {
-  return lookup_spelled(x, word, n, find_first(x, word, n), out);
+  return lookup_spelled(x, word, n, rvg_lex_probe(x, word, n), out);
 }
 
 int rvg_lex_lookup_slot(const rvg_lexicon *x, const char *word, size_t n,
-                        int slot, rvg_lookup *out)
+                        int slot, rvg_lookup *out, char *inside, size_t *used)
 {
-  if (lookup_spelled(x, word, n, slot >= 0 ? x->word[slot].first : -1, out)) return out->n;
+  if (used) *used = 0;
+  if (lookup_spelled(x, word, n, slot, out)) return out->n;
   int cls = word[0] == '[' ? RVG_CLASS_COORD : is_number(word) ? RVG_CLASS_NUMBER
           : is_name_word(word) ? RVG_CLASS_NAME : is_file_word(word) ? RVG_CLASS_FILE
           : is_new_word(word) ? RVG_CLASS_NEW : RVG_CLASS_NONE;
-  if (cls != RVG_CLASS_NONE)
-    for (int k = 0; k < x->ncls[cls] && out->n < 16; k++) out->idx[out->n++] = x->clsent[cls][k];
-  if (cls == RVG_CLASS_NAME && out->n && (word[0] == '\'' || word[0] == '"')) {
-    snprintf(out->stem, sizeof out->stem, "%.*s", (int)(n - 2), word + 1);
+  if (cls != RVG_CLASS_NONE && x->ncls[cls]) {
+    out->idx = x->clsent[cls];
+    out->n = x->ncls[cls];
+  }
+  if (cls == RVG_CLASS_NAME && out->n && (word[0] == '\'' || word[0] == '"') && inside) {
+    memcpy(inside, word + 1, n - 2);
+    inside[n - 2] = '\0';
+    out->stem = inside;
+    if (used) *used = n - 1;
   }
   return out->n;
 }
@@ -533,7 +549,7 @@ int rvg_lex_lookup_slot(const rvg_lexicon *x, const char *word, size_t n,
 int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out)
 {
   size_t n = strlen(word);
-  return rvg_lex_lookup_slot(x, word, n, rvg_lex_probe(x, word, n), out);
+  return rvg_lex_lookup_slot(x, word, n, rvg_lex_probe(x, word, n), out, NULL, NULL);
 }
 
 static void write_sem(FILE *f, const rvg_lexicon *x, const rvg_word *v)

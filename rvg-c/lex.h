@@ -53,7 +53,14 @@ typedef struct rvg_wslot {
   int first;                         /* the first entry spelled key, or -1 */
   int mwords;                        /* most words of a multiword spelling
                                         starting with key (0: none) */
+  int list[3];                       /* where key's lookups start in the
+                                        lexicon's lists: every entry spelled
+                                        key, those with any morphology, those
+                                        with verb morphology (RVG_LIST_*) */
+  unsigned char nlist[3];            /* their lengths (at most 16) */
 } rvg_wslot;
+
+enum { RVG_LIST_ALL, RVG_LIST_MORPH, RVG_LIST_VERB };  /* rvg_wslot.list */
 
 typedef struct rvg_lexicon {
   const rvg_grammar *g;              /* grammar the indices refer to */
@@ -67,6 +74,8 @@ typedef struct rvg_lexicon {
   int **mbody;                       /* their production lists */
   int *mlen;                         /* their lengths */
   struct rvg_wslot *word;            /* the word table (open addressing) */
+  int *lists;                        /* the slots' entry lists, end to end:
+                                        a lookup points into them */
   int wsize;                         /* its slots (power of two) */
   int clsent[RVG_NCLASS][16];        /* the entries of each token class */
   int ncls[RVG_NCLASS];              /* how many (file order, at most 16) */
@@ -88,16 +97,21 @@ void rvg_lex_free(rvg_lexicon *x);
 /* Rebuild the lookup table after the editor changed entries. */
 int rvg_lex_rehash(rvg_lexicon *x);
 
-/* The result of looking a word up. */
+/* The result of looking a word up: 32 bytes, all by reference (a long
+** sentence's lookups stay in the cache). */
 typedef struct rvg_lookup {
-  int idx[16];                       /* matching entries, in file order */
-  int n;                             /* how many */
-  char stem[64];                     /* stem found (the word if exact) */
-  char suffix[8];                    /* inflection stripped: "s", "ing".. */
+  const int *idx;                    /* matching entries, in file order (the
+                                        lexicon's own list) */
+  int n;                             /* how many (at most 16) */
+  const char *stem;                  /* stem found: the word looked up if
+                                        exact, else an entry's spelling (a
+                                        quoted name: see rvg_lex_lookup_slot) */
+  const char *suffix;                /* inflection stripped: "", "s", "ing".. */
 } rvg_lookup;
 
 /* Look up a word (lower-case); classes are tried after spellings and
-** morphology.  Returns the number of entries found. */
+** morphology.  Returns the number of entries found.  The lookup refers to
+** word (its stem when exact) and to the lexicon. */
 int rvg_lex_lookup(const rvg_lexicon *x, const char *word, rvg_lookup *out);
 /* The same for a word of n bytes, without the token classes: only the
 ** entries that spell it, exactly or as a stem with an inflection.  (A
@@ -112,9 +126,12 @@ int rvg_lex_multi_words(const rvg_lexicon *x, const char *word);
 ** slot (-1: neither a spelling nor a multiword's first word), for
 ** rvg_lex_lookup_slot. */
 int rvg_lex_probe(const rvg_lexicon *x, const char *word, size_t n);
-/* rvg_lex_lookup of a word of n bytes that rvg_lex_probe gave slot. */
+/* rvg_lex_lookup of a word of n bytes that rvg_lex_probe gave slot.  A
+** quoted name's stem is its inside, written to inside (room for n - 1
+** bytes) when it is not NULL, else the word itself; *used says how many
+** bytes of inside it took (0 or n - 1). */
 int rvg_lex_lookup_slot(const rvg_lexicon *x, const char *word, size_t n,
-                        int slot, rvg_lookup *out);
+                        int slot, rvg_lookup *out, char *inside, size_t *used);
 /* Up to max known spellings closest to an unknown word (edit distance at
 ** most 2, nearest first; multiword spellings with spaces), into out;
 ** returns how many. */

@@ -201,9 +201,10 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
   size_t len = strlen(line);
   s->n = 0;
   /* room for the words and their NULs (2 len), coordinates rewritten
-  ** (under 2 len more), multiword joins (under 2 len more) and a '.';
-  ** the reference tokenizer's copy of the line (len + 3) after that */
-  size_t need = 7 * len + 64;
+  ** (under 2 len more), multiword joins (under 2 len more), quoted
+  ** names' insides (under len) and a '.'; the reference tokenizer's copy
+  ** of the line (len + 3) after that */
+  size_t need = 8 * len + 64;
   if (s->bufcap < need) {
     char *nb = realloc(s->buf, need);
     if (!nb) return -1;
@@ -213,7 +214,7 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
   char *buf = s->buf;
   char *out = buf;
   if (!x->extended) {                 /* the reference tokenizer */
-    char *tmp = buf + 6 * len + 60, *t = tmp;
+    char *tmp = buf + 7 * len + 60, *t = tmp;
     int dot = 0, q = 0;
     for (const char *c = line; *c; c++) {
       char ch = (char)tolower((unsigned char)*c);
@@ -307,27 +308,27 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
       int slot = rvg_lex_probe(x, words[i], wl), joined = 0;
       for (int k = slot >= 0 ? x->word[slot].mwords : 0; k >= 2 && !joined; k--) {
         if (i + k > s->n) continue;
-        char tmp[256];
+        char *tmp = out;              /* the join, where it stays if it is one */
         size_t t = 0;
         int fits = 1;
         for (int q = 0; q < k && fits; q++) {
           size_t l = (size_t)wlen[i + q];
-          if (t + l + 2 >= sizeof tmp) fits = 0;
+          if (t + l + 2 >= 256) fits = 0;
           else { if (q) tmp[t++] = '_'; memcpy(tmp + t, words[i + q], l); t += l; }
         }
         tmp[t] = '\0';
         if (fits && rvg_lex_lookup_spelled(x, tmp, t, &s->lk[m])) {
-          char *w = out;
-          memcpy(out, tmp, t + 1);
           out += t + 1;
           wlen[m] = (int)t;
-          words[m++] = w;
+          words[m++] = tmp;
           i += k - 1;
           joined = 1;
         }
       }
       if (!joined) {
-        rvg_lex_lookup_slot(x, words[i], wl, slot, &s->lk[m]);
+        size_t used;
+        rvg_lex_lookup_slot(x, words[i], wl, slot, &s->lk[m], out, &used);
+        out += used;
         wlen[m] = (int)wl;
         words[m++] = words[i];
       }
@@ -346,7 +347,7 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
   if (grow_lookups(s) < 0) return -1;
   for (int i = 0; i < s->n; i++)
     rvg_lex_lookup_slot(x, s->word[i], (size_t)s->len[i],
-                        rvg_lex_probe(x, s->word[i], (size_t)s->len[i]), &s->lk[i]);
+                        rvg_lex_probe(x, s->word[i], (size_t)s->len[i]), &s->lk[i], NULL, NULL);
   return 0;
 }
 
