@@ -16,6 +16,7 @@
 ** suffix stripping, then classes.
 */
 #include <ctype.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,22 +49,42 @@ static size_t first_word_len(const char *s)
   return u ? (size_t)(u - s) : strlen(s);
 }
 
-static unsigned hash_n(const char *t, size_t n)
+/* Eight bytes at a time (a word is a word or two), each folded in with a
+** multiply, then mixed. */
+static inline unsigned hash_n(const char *t, size_t n)
 {
-  unsigned h = 5381;                 /* a shift and an add a byte, then mixed */
-  for (size_t i = 0; i < n; i++) h = (h << 5) + h + (unsigned char)t[i];
-  h ^= h >> 16;
-  h *= 0x45d9f3bu;
-  return h ^ (h >> 16);
+  uint64_t h = 0x9e3779b97f4a7c15ull ^ n;
+  for (; n >= 8; t += 8, n -= 8) {
+    uint64_t v;
+    memcpy(&v, t, 8);
+    h = (h ^ v) * 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
+  }
+  if (n) {
+    uint64_t v = 0;
+    for (size_t i = 0; i < n; i++) v |= (uint64_t)(unsigned char)t[i] << (8 * i);
+    h = (h ^ v) * 0xc4ceb9fe1a85ec53ull;
+  }
+  h ^= h >> 29;
+  h *= 0xbf58476d1ce4e5b9ull;
+  return (unsigned)(h ^ (h >> 32));
+}
+
+/* Do a and b (n bytes each) hold the same bytes?  (Words are short: a
+** loop, not a call.) */
+static inline int same_bytes(const char *a, const char *b, size_t n)
+{
+  for (size_t i = 0; i < n; i++) if (a[i] != b[i]) return 0;
+  return 1;
 }
 
 /* The slot of key w (n bytes, hash h): holding it, or the free one
 ** where it would go. */
-static int slot_of(const rvg_lexicon *x, const char *w, size_t n, unsigned h)
+static inline int slot_of(const rvg_lexicon *x, const char *w, size_t n, unsigned h)
 {
   unsigned mask = (unsigned)x->wsize - 1, k = h & mask;
   const rvg_wslot *t = x->word;
-  while (t[k].key && !(t[k].hash == h && t[k].len == n && memcmp(t[k].key, w, n) == 0))
+  while (t[k].key && !(t[k].hash == h && t[k].len == n && same_bytes(t[k].key, w, n)))
     k = (k + 1) & mask;
   return (int)k;
 }
@@ -102,6 +123,7 @@ int rvg_lex_rehash(rvg_lexicon *x)
   x->word = t;
   x->wsize = size;
   x->maxwords = 1;
+  x->umorph = 0;
   memset(x->ncls, 0, sizeof x->ncls);
   for (int i = 0; i < x->n; i++) {
     rvg_entry *e = &x->e[i];
@@ -113,6 +135,7 @@ int rvg_lex_rehash(rvg_lexicon *x)
     }
     int words = 1;
     for (const char *c = e->spelling; *c; c++) if (*c == '_' && c != e->spelling && c[1]) words++;
+    if (e->morph && strchr(e->spelling, '_')) x->umorph = 1;
     if (words > x->maxwords) x->maxwords = words;
     if (words > 1) {
       rvg_wslot *f = slot_add(x, e->spelling, first_word_len(e->spelling));
@@ -522,7 +545,19 @@ static int lookup_spelled(const rvg_lexicon *x, const char *word, size_t n, int 
 int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, size_t n,
                            rvg_lookup *out)
 {
-  return lookup_spelled(x, word, n, rvg_lex_probe(x, word, n), out);
+  int slot = rvg_lex_probe(x, word, n);
+  /* every stem an inflection gives a word with '_' keeps a '_' (a suffix
+  ** is letters, a doubled one before it has its twin in the stem): with
+  ** no inflecting spelling that has one, only the exact one can match */
+  if (!x->umorph && memchr(word, '_', n)) {
+    static const int no_entries[1] = { -1 };
+    out->idx = no_entries;
+    out->n = 0;
+    out->stem = word;
+    out->suffix = "";
+    return take(x, slot, RVG_LIST_ALL, out);
+  }
+  return lookup_spelled(x, word, n, slot, out);
 }
 
 int rvg_lex_lookup_slot(const rvg_lexicon *x, const char *word, size_t n,

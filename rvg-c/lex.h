@@ -81,6 +81,9 @@ typedef struct rvg_lexicon {
   int ncls[RVG_NCLASS];              /* how many (file order, at most 16) */
   int extended;                      /* uses any extension: robot tokenizer */
   int maxwords;                      /* longest multiword spelling */
+  int umorph;                        /* an entry with morphology has a '_' in
+                                        its spelling (else a join's lookup
+                                        is of its exact spelling only) */
   char *head;                        /* comments before the first line */
   char *mlead;                       /* comments before macros_cat */
   char *elead;                       /* comments before entries */

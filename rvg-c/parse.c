@@ -113,17 +113,41 @@ static void arena_free(rvg_arena *a)
 
 /* ------------------------------------------------------------- sentences */
 
-static int push_word(rvg_sentence *s, char *w, size_t len)
+/* The robot tokenizer's character classes, ASCII (what the C locale and
+** a UTF-8 one say of every byte): a table, not a ctype call a byte. */
+enum { C_SPACE = 1, C_DIGIT = 2, C_ALPHA = 4, C_UPPER = 8, C_WORD = 16, C_FILEX = 32 };
+static const unsigned char ctab[256] = {
+  [' '] = C_SPACE, ['\t'] = C_SPACE, ['\n'] = C_SPACE, ['\v'] = C_SPACE,
+  ['\f'] = C_SPACE, ['\r'] = C_SPACE,
+  ['0' ... '9'] = C_DIGIT | C_WORD,
+  ['a' ... 'z'] = C_ALPHA | C_WORD,
+  ['A' ... 'Z'] = C_ALPHA | C_UPPER | C_WORD,
+  ['_'] = C_WORD,
+  /* what may follow a word's letters in a file name: '.' and '/' make
+  ** one, '~' '+' '-' may come before them */
+  ['.'] = C_FILEX, ['/'] = C_FILEX, ['~'] = C_FILEX, ['+'] = C_FILEX, ['-'] = C_FILEX,
+};
+
+static inline char lower_ch(unsigned char c)
 {
-  if (s->n + 1 >= s->wcap) {
-    int nc = s->wcap ? s->wcap * 2 : 16;
-    char **nw = realloc(s->word, sizeof(char *) * (size_t)nc);
-    if (nw) s->word = nw;
-    int *nl = nw ? realloc(s->len, sizeof(int) * (size_t)nc) : NULL;
-    if (nl) s->len = nl;
-    if (!nw || !nl) return -1;
-    s->wcap = nc;
-  }
+  return (char)(ctab[c] & C_UPPER ? c + ('a' - 'A') : c);
+}
+
+static int grow_words(rvg_sentence *s)
+{
+  int nc = s->wcap ? s->wcap * 2 : 16;
+  char **nw = realloc(s->word, sizeof(char *) * (size_t)nc);
+  if (nw) s->word = nw;
+  int *nl = nw ? realloc(s->len, sizeof(int) * (size_t)nc) : NULL;
+  if (nl) s->len = nl;
+  if (!nw || !nl) return -1;
+  s->wcap = nc;
+  return 0;
+}
+
+static inline int push_word(rvg_sentence *s, char *w, size_t len)
+{
+  if (s->n + 1 >= s->wcap && grow_words(s) < 0) return -1;
   s->len[s->n] = (int)len;
   s->word[s->n++] = w;
   return 0;
@@ -236,22 +260,34 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
     const char *c = line;
     while (*c) {
       unsigned char ch = (unsigned char)*c;
-      if (isspace(ch)) { c++; continue; }
+      if (ctab[ch] & C_SPACE) { c++; continue; }
       char *w = out;
-      size_t fl = file_len(x, c);
-      if (fl) {                       /* a file name exactly as typed */
-        memcpy(out, c, fl);
+      size_t fl;
+      if ((ch == '/' || ch == '.' || ch == '~') && (fl = file_len(x, c)) > 0) {
+        memcpy(out, c, fl);           /* a file name exactly as typed */
         out += fl;
         c += fl;
-      } else if (isdigit(ch) || ((ch == '-' || ch == '+') && isdigit((unsigned char)c[1]))) {
+      } else if ((ctab[ch] & C_DIGIT) || ((ch == '-' || ch == '+') && (ctab[(unsigned char)c[1]] & C_DIGIT))) {
         *out++ = (char)*c++;
-        while (isdigit((unsigned char)*c) || (*c == '.' && isdigit((unsigned char)c[1]))) *out++ = *c++;
-      } else if (isalpha(ch) || ch == '_') {
-        while (isalnum((unsigned char)*c) || *c == '_' ||
-               (*c == '\'' && isalpha((unsigned char)c[1]) && out > w)) {
-          if (*c != '\'') *out++ = (char)tolower((unsigned char)*c);
-          c++;                      /* don't -> dont */
-        }
+        while ((ctab[(unsigned char)*c] & C_DIGIT) || (*c == '.' && (ctab[(unsigned char)c[1]] & C_DIGIT)))
+          *out++ = *c++;
+      } else if (ctab[ch] & (C_ALPHA | C_WORD) && !(ctab[ch] & C_DIGIT)) {
+        /* letters, digits and '_', lower-cased as they are copied; only
+        ** when '.' '/' '~' '+' or '-' follows can it be a file name */
+        const char *b = c;
+        while (ctab[(unsigned char)*c] & C_WORD) *out++ = lower_ch((unsigned char)*c++);
+        if ((ctab[(unsigned char)*c] & C_FILEX) && (fl = file_len(x, b)) > 0) {
+          out = w;                    /* a file name exactly as typed */
+          memcpy(out, b, fl);
+          out += fl;
+          c = b + fl;
+        } else
+          for (;;) {
+            unsigned char d = (unsigned char)*c;
+            if (ctab[d] & C_WORD) *out++ = lower_ch(d);
+            else if (!(d == '\'' && (ctab[(unsigned char)c[1]] & C_ALPHA) && out > w)) break;
+            c++;                      /* don't -> dont */
+          }
       } else if ((ch == '\'' || ch == '"') && strchr(c + 1, (char)ch)) {
         const char *end = strchr(c + 1, (char)ch);
         *out++ = (char)ch;
