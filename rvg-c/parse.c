@@ -596,6 +596,8 @@ int rvg_parse_init(rvg_parser *p, const rvg_grammar *g, const rvg_lexicon *x,
   p->lw = 1;
   for (int i = 0; x && i < x->n; i++)
     if ((x->e[i].nprod + 63) / 64 > p->lw) p->lw = (x->e[i].nprod + 63) / 64;
+  p->bstore = malloc(sizeof(rvg_word) * (2 * (size_t)g->nw + (size_t)p->lw) * (size_t)(g->nbound + 1));
+  if (!p->bstore) { rvg_parse_free(p); return -1; }
   for (int i = 0; i < g->nprod; i++) {
     const rvg_prod *q = &g->prod[i];
     p->plen[i] = (int)strlen(q->name);
@@ -617,7 +619,9 @@ void rvg_parse_free(rvg_parser *p)
   free(p->same);
   free(p->sameat);
   free(p->econd);
+  free(p->bstore);
   p->econd = NULL;
+  p->bstore = NULL;
   p->same = p->sameat = NULL;
   p->arena = NULL;
   p->plen = NULL;
@@ -739,16 +743,16 @@ static void load_list(rvg_parser *p, const rvg_sentence *s, bstate *st)
   for (; w < p->lw; w++) st->left[w] = 0;
 }
 
-/* Give a state its own buffers (a CSSR and a mask of productions left). */
-static int state_init(rvg_parser *p, bstate *st)
+/* Give state i (0 the live one, 1 + b register b) its own buffers (a
+** CSSR and a mask of productions left), kept by the parser. */
+static void state_init(rvg_parser *p, bstate *st, int i)
 {
-  st->vec = arena_alloc(p->arena, sizeof(rvg_word) * 2 * (size_t)p->g->nw);
-  st->left = arena_alloc(p->arena, sizeof(rvg_word) * (size_t)p->lw);
-  if (!st->vec || !st->left) return -1;
+  size_t each = 2 * (size_t)p->g->nw + (size_t)p->lw;
+  st->vec = p->bstore + (size_t)i * each;
+  st->left = st->vec + 2 * (size_t)p->g->nw;
   st->list = NULL;
   st->nlist = 0;
   st->scan = 0;
-  return 0;
 }
 
 /* Copy a state into dst's own buffers. */
@@ -769,12 +773,13 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
   bstate st, *reg = NULL;
   int nres = 0;
   rvg_word *stm = vdup(p, g->init, nw);      /* RelClauseReg */
-  if (!stm || state_init(p, &st) < 0) return RVG_NOMEM;
+  if (!stm) return RVG_NOMEM;
+  state_init(p, &st, 0);
   rvg_vec_copy(st.vec, g->init, nw);
   rvg_vec_clear(stm, nw);
   if (nb && !(reg = arena_alloc(p->arena, sizeof *reg * (size_t)nb))) return RVG_NOMEM;
   for (int b = 0; b < nb; b++)
-    if (state_init(p, &reg[b]) < 0) return RVG_NOMEM;
+    state_init(p, &reg[b], 1 + b);
   st.word = 0;
   st.entry = 0;
   st.ev = &start_event;

@@ -102,6 +102,8 @@ typedef struct rvg_parser {
   int capres;                        /* resume's size */
   int lw;                            /* backtracking: words of a mask of the
                                         productions left (the longest entry) */
+  rvg_word *bstore;                  /* backtracking: the live state's and each
+                                        register's CSSR and mask, kept */
   /* results of the last rvg_parse_run */
   int status;                        /* enum rvg_status */
   const rvg_event *path;             /* accepted path (RVG_OK) */
