@@ -49,42 +49,55 @@ static size_t first_word_len(const char *s)
   return u ? (size_t)(u - s) : strlen(s);
 }
 
-/* Eight bytes at a time (a word is a word or two), each folded in with a
-** multiply, then mixed. */
+/* Loads of 8, 4 or 1 bytes at t, in bounds. */
+static inline uint64_t load8(const char *t) { uint64_t v; memcpy(&v, t, 8); return v; }
+static inline uint64_t load4(const char *t) { uint32_t v; memcpy(&v, t, 4); return v; }
+
+/* The bytes of a key of n > 0 bytes as two words that, with n, tell it
+** from any other key: for 8 or more bytes the first and the last eight
+** (and a running fold of the middle in *mid), for 4 to 7 the first and
+** last four, for 1 to 3 its first, middle and last byte.  The loads may
+** overlap; they never leave the key, and need no byte loop (whose exit
+** branch a probe mispredicted at every word). */
+static inline void key_words(const char *t, size_t n, uint64_t *a, uint64_t *b)
+{
+  if (n >= 8) { *a = load8(t); *b = load8(t + n - 8); }
+  else if (n >= 4) { *a = load4(t); *b = load4(t + n - 4); }
+  else { *a = (uint64_t)(unsigned char)t[0] << 16 | (uint64_t)(unsigned char)t[n / 2] << 8 | (unsigned char)t[n - 1]; *b = 0; }
+}
+
 static inline unsigned hash_n(const char *t, size_t n)
 {
-  uint64_t h = 0x9e3779b97f4a7c15ull ^ n;
-  for (; n >= 8; t += 8, n -= 8) {
-    uint64_t v;
-    memcpy(&v, t, 8);
-    h = (h ^ v) * 0xff51afd7ed558ccdull;
+  uint64_t a = 0, b = 0, h = 0x9e3779b97f4a7c15ull ^ n;
+  if (n) key_words(t, n, &a, &b);
+  for (size_t i = 8; i + 8 < n; i += 8) {   /* the middle of a long key */
+    h = (h ^ load8(t + i)) * 0xff51afd7ed558ccdull;
     h ^= h >> 32;
   }
-  if (n) {
-    uint64_t v = 0;
-    for (size_t i = 0; i < n; i++) v |= (uint64_t)(unsigned char)t[i] << (8 * i);
-    h = (h ^ v) * 0xc4ceb9fe1a85ec53ull;
-  }
-  h ^= h >> 29;
-  h *= 0xbf58476d1ce4e5b9ull;
+  h = (h ^ a) * 0xc4ceb9fe1a85ec53ull;
+  h = (h ^ b ^ (h >> 29)) * 0xbf58476d1ce4e5b9ull;
   return (unsigned)(h ^ (h >> 32));
 }
 
-/* Do a and b (n bytes each) hold the same bytes?  (Words are short: a
-** loop, not a call.) */
+/* Do a and b (n bytes each) hold the same bytes? */
 static inline int same_bytes(const char *a, const char *b, size_t n)
 {
-  for (size_t i = 0; i < n; i++) if (a[i] != b[i]) return 0;
-  return 1;
+  if (n == 0) return 1;
+  uint64_t a1, a2, b1, b2;
+  key_words(a, n, &a1, &a2);
+  key_words(b, n, &b1, &b2);
+  if (a1 != b1 || a2 != b2) return 0;
+  return n <= 16 || memcmp(a + 8, b + 8, n - 16) == 0;
 }
 
 /* The slot of key w (n bytes, hash h): holding it, or the free one
 ** where it would go. */
 static inline int slot_of(const rvg_lexicon *x, const char *w, size_t n, unsigned h)
 {
-  unsigned mask = (unsigned)x->wsize - 1, k = h & mask;
+  unsigned mask = (unsigned)x->wsize - 1, k = h & mask, tag = h | 1u;
   const rvg_wslot *t = x->word;
-  while (t[k].key && !(t[k].hash == h && t[k].len == n && same_bytes(t[k].key, w, n)))
+  const unsigned *tags = x->wtag;    /* 4 bytes a slot: a miss stays in them */
+  while (tags[k] && !(tags[k] == tag && t[k].hash == h && t[k].len == n && same_bytes(t[k].key, w, n)))
     k = (k + 1) & mask;
   return (int)k;
 }
@@ -94,7 +107,10 @@ static rvg_wslot *slot_add(rvg_lexicon *x, const char *w, size_t n)
 {
   unsigned h = hash_n(w, n);
   rvg_wslot *t = &x->word[slot_of(x, w, n, h)];
-  if (!t->key) { t->key = w; t->len = (unsigned)n; t->hash = h; t->first = -1; t->mwords = 0; }
+  if (!t->key) {
+    t->key = w; t->len = (unsigned)n; t->hash = h; t->first = -1; t->mwords = 0;
+    x->wtag[t - x->word] = h | 1u;
+  }
   return t;
 }
 
@@ -102,7 +118,7 @@ int rvg_lex_probe(const rvg_lexicon *x, const char *word, size_t n)
 {
   if (!x->word) return -1;
   int k = slot_of(x, word, n, hash_n(word, n));
-  return x->word[k].key ? k : -1;
+  return x->wtag[k] ? k : -1;
 }
 
 int rvg_lex_multi_words(const rvg_lexicon *x, const char *word)
@@ -118,9 +134,12 @@ int rvg_lex_rehash(rvg_lexicon *x)
     if (x->e[i].cls == RVG_CLASS_NONE) keys += 1 + (strchr(x->e[i].spelling + 1, '_') != NULL);
   while (size < 2 * keys + 1) size *= 2;
   rvg_wslot *t = calloc((size_t)size, sizeof *t);
-  if (!t) return -1;
+  unsigned *tags = calloc((size_t)size, sizeof *tags);
+  if (!t || !tags) { free(t); free(tags); return -1; }
   free(x->word);
+  free(x->wtag);
   x->word = t;
+  x->wtag = tags;
   x->wsize = size;
   x->maxwords = 1;
   x->umorph = 0;
@@ -149,6 +168,16 @@ int rvg_lex_rehash(rvg_lexicon *x)
       x->e[j].next = i;
     }
   }
+  /* the keys copied end to end (a few kilobytes: a probe's compare
+  ** reads them, not spellings spread over the heap) */
+  size_t keybytes = 1;
+  for (int k = 0; k < size; k++) if (t[k].key) keybytes += t[k].len;
+  char *pool = malloc(keybytes);
+  if (!pool) return -1;
+  free(x->keys);
+  x->keys = pool;
+  for (int k = 0; k < size; k++)
+    if (t[k].key) { memcpy(pool, t[k].key, t[k].len); t[k].key = pool; pool += t[k].len; }
   /* each slot's three lookups, made once: a lookup points at one */
   int *lists = malloc(sizeof(int) * (size_t)(3 * x->n + 1));
   if (!lists) return -1;
@@ -419,6 +448,8 @@ void rvg_lex_free(rvg_lexicon *x)
   for (int i = 0; i < x->nmacro; i++) { free(x->macro[i]); free(x->mbody[i]); }
   free(x->macro); free(x->mbody); free(x->mlen);
   free(x->word);
+  free(x->wtag);
+  free(x->keys);
   free(x->lists);
   free(x);
 }

@@ -46,8 +46,8 @@ typedef struct rvg_entry {
 ** a multiword spelling ("on" of "on_top_of"), or both; one probe answers
 ** both questions the tokenizer asks of a token. */
 typedef struct rvg_wslot {
-  const char *key;                   /* the key (in an entry's spelling), or
-                                        NULL: a free slot */
+  const char *key;                   /* the key (len bytes in the lexicon's
+                                        keys, no NUL), or NULL: a free slot */
   unsigned len;                      /* its length */
   unsigned hash;                     /* its hash */
   int first;                         /* the first entry spelled key, or -1 */
@@ -74,6 +74,9 @@ typedef struct rvg_lexicon {
   int **mbody;                       /* their production lists */
   int *mlen;                         /* their lengths */
   struct rvg_wslot *word;            /* the word table (open addressing) */
+  unsigned *wtag;                    /* each slot's hash | 1 (0: free), apart:
+                                        a probe reads these first */
+  char *keys;                        /* the slots' keys, end to end */
   int *lists;                        /* the slots' entry lists, end to end:
                                         a lookup points into them */
   int wsize;                         /* its slots (power of two) */
