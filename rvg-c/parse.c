@@ -766,6 +766,40 @@ static void copy_state(rvg_parser *p, bstate *dst, const bstate *src)
   for (int w = 0; w < p->lw; w++) left[w] = src->left[w];
 }
 
+/* The first position from st->scan on whose production fires: its
+** condition matches the CSSR and, when the entry and the path's frame
+** have semantics, its semantic test passes; -1 if none, -2 when the
+** budget of tests ran out (*steps counts them, as the reference's scan
+** did one at a time).  One mask word and a one-word CSSR (the robot's)
+** are kept in registers. */
+static inline int scan_match(rvg_parser *p, bstate *st, int en, long *steps, long budget)
+{
+  const int nw = p->g->nw;
+  const rvg_word *cond = p->econd + (size_t)p->sameat[en] * 2 * (size_t)nw;
+  const int semchk = p->x->e[en].sem && st->ev->fsem;
+  if (st->nlist <= 64 && nw == 1 && !semchk) {
+    if (st->scan >= st->nlist) return -1;
+    rvg_word m = st->left[0] & (~(rvg_word)0 << st->scan), hi = st->vec[0], lo = st->vec[1];
+    long n = *steps;
+    for (; m; m &= m - 1) {
+      int at = __builtin_ctzll(m);
+      if (++n > budget) { *steps = n; return -2; }
+      const rvg_word *c = cond + 2 * at;
+      if (((hi & c[1]) | (lo & c[0])) == 0) { *steps = n; return at; }
+    }
+    *steps = n;
+    return -1;
+  }
+  int at;
+  while ((at = next_left(st, st->scan)) >= 0) {
+    if (++*steps > budget) return -2;
+    if (rvg_vec_match(st->vec, cond + (size_t)at * 2 * (size_t)nw, nw) &&
+        sem_ok(p, st->list[at], en, st->ev->fsem)) return at;
+    st->scan = at + 1;
+  }
+  return -1;
+}
+
 static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
 {
   const rvg_grammar *g = p->g;
@@ -798,15 +832,9 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
     while (st.entry < lk->n || next_left(&st, st.scan) >= 0) {
       if (next_left(&st, st.scan) < 0) load_list(p, s, &st);
       int at;
-      while ((at = next_left(&st, st.scan)) >= 0) {
+      while ((at = scan_match(p, &st, lk->idx[st.entry], &steps, budget)) >= 0) {
         int pr = st.list[at];
         int en = lk->idx[st.entry];
-        const rvg_word *cond = p->econd + ((size_t)p->sameat[en] + (size_t)at) * 2 * (size_t)nw;
-        if (++steps > budget) { p->exhausted = 1; status = RVG_FAIL; goto done; }
-        if (!rvg_vec_match(st.vec, cond, nw) || !sem_ok(p, pr, en, st.ev->fsem)) {
-          st.scan = at + 1;
-          continue;
-        }
         const rvg_prod *q = &g->prod[pr];
         st.left[at >> 6] &= ~((rvg_word)1 << (at & 63));
         st.scan = 0;
@@ -879,6 +907,7 @@ static int run_backtrack(rvg_parser *p, const rvg_sentence *s)
           trace_line(p, s, "fire", q->name, NULL, st.vec, st.ev);
         }
       }
+      if (at == -2) { p->exhausted = 1; status = RVG_FAIL; goto done; }
       st.entry++;
       st.scan = 0;
       st.nlist = 0;                  /* nothing left: the next entry loads */
