@@ -1017,15 +1017,18 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
   const rvg_entry *e = &p->x->e[c->en];
   const int *same = p->same + p->sameat[c->en];
   int nw = g->nw;
+  const rvg_word *cond = p->econd + (size_t)p->sameat[c->en] * 2 * (size_t)nw;
+  const int semchk = e->sem && x->ev->fsem;   /* else every semantic test passes */
   for (int i = 0; i < e->nprod && c->status != RVG_OK; i++) {
     if (!left[i]) continue;
     int pr = e->prod[i], dup = 0;
     for (int j = same[i]; j >= 0 && !dup; j = same[j])  /* an earlier copy */
       dup = left[j];                 /* still left does the same: fire the first only */
     if (dup) continue;
-    const rvg_prod *q = &g->prod[pr];
     if (++p->steps > p->budget) { p->exhausted = 1; return 0; }
-    if (!rvg_vec_match(x->vec, q->cond, nw) || !sem_ok(p, pr, c->en, x->ev->fsem)) continue;
+    if (!rvg_vec_match(x->vec, cond + (size_t)i * 2 * (size_t)nw, nw) ||
+        (semchk && !sem_ok(p, pr, c->en, x->ev->fsem))) continue;
+    const rvg_prod *q = &g->prod[pr];
     qpath y;
     y.vec = vdup_in(c->tmp, x->vec, nw);
     y.stm = x->stm;                  /* shared until storeRel changes it */
