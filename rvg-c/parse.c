@@ -959,7 +959,7 @@ static int qset_add(rvg_parser *p, rvg_arena *a, qset *q, const qpath *x)
 {
   int nw = p->g->nw;
   if (q->n * 2 >= q->hcap) {
-    int nc = q->hcap ? q->hcap * 2 : 64;
+    int nc = q->hcap ? q->hcap * 2 : 16;   /* most queues hold a few states */
     unsigned *nh = arena_alloc(a, sizeof(unsigned) * (size_t)nc);
     if (!nh) return -1;
     memset(nh, 0, sizeof(unsigned) * (size_t)nc);
