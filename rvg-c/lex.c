@@ -121,6 +121,12 @@ int rvg_lex_probe(const rvg_lexicon *x, const char *word, size_t n)
   return x->wtag[k] ? k : -1;
 }
 
+int rvg_lex_may_join(const rvg_lexicon *x, int slot, const char *next, size_t n)
+{
+  if (x->umorph || slot < 0) return 1;    /* an inflected join: not filtered */
+  return n > 0 && (x->word[slot].follow >> (hash_n(next, n) >> 26 & 63) & 1);
+}
+
 int rvg_lex_multi_words(const rvg_lexicon *x, const char *word)
 {
   int k = word[0] ? rvg_lex_probe(x, word, strlen(word)) : -1;
@@ -157,8 +163,17 @@ int rvg_lex_rehash(rvg_lexicon *x)
     if (e->morph && strchr(e->spelling, '_')) x->umorph = 1;
     if (words > x->maxwords) x->maxwords = words;
     if (words > 1) {
-      rvg_wslot *f = slot_add(x, e->spelling, first_word_len(e->spelling));
+      size_t fl = first_word_len(e->spelling);
+      rvg_wslot *f = slot_add(x, e->spelling, fl);
       if (f->mwords < words) f->mwords = words;
+      /* the tokens that may follow the first in a join making it: the
+      ** rest of the spelling up to any '_', or all of it */
+      const char *rest = e->spelling + fl + 1;
+      for (const char *c = rest + 1; ; c++)
+        if (*c == '_' || !*c) {
+          f->follow |= (uint64_t)1 << (hash_n(rest, (size_t)(c - rest)) >> 26 & 63);
+          if (!*c) break;
+        }
     }
     rvg_wslot *w = slot_add(x, e->spelling, strlen(e->spelling));
     if (w->first < 0) w->first = i;

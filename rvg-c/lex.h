@@ -5,6 +5,7 @@
 #define rvg_lex_h
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include "syn.h"
 
@@ -58,6 +59,9 @@ typedef struct rvg_wslot {
                                         key, those with any morphology, those
                                         with verb morphology (RVG_LIST_*) */
   unsigned char nlist[3];            /* their lengths (at most 16) */
+  uint64_t follow;                   /* a first word: one bit (of the hash)
+                                        for each token that may follow it in
+                                        a join making a multiword spelling */
 } rvg_wslot;
 
 enum { RVG_LIST_ALL, RVG_LIST_MORPH, RVG_LIST_VERB };  /* rvg_wslot.list */
@@ -128,6 +132,9 @@ int rvg_lex_lookup_spelled(const rvg_lexicon *x, const char *word, size_t n,
 ** multiword spelling starts with it), so the tokenizer tries only joins
 ** that can match. */
 int rvg_lex_multi_words(const rvg_lexicon *x, const char *word);
+/* Might a token `next` (n bytes) follow the word of slot in a multiword
+** spelling?  0 when none can (a filter: 1 may still join nothing). */
+int rvg_lex_may_join(const rvg_lexicon *x, int slot, const char *next, size_t n);
 /* Both at once for a word of n bytes, with one probe: its word-table
 ** slot (-1: neither a spelling nor a multiword's first word), for
 ** rvg_lex_lookup_slot. */

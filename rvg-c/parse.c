@@ -342,7 +342,10 @@ int rvg_sentence_resplit(rvg_sentence *s, const rvg_lexicon *x, const char *line
     for (int i = 0; i < s->n; i++) {
       size_t wl = (size_t)wlen[i];
       int slot = rvg_lex_probe(x, words[i], wl), joined = 0;
-      for (int k = slot >= 0 ? x->word[slot].mwords : 0; k >= 2 && !joined; k--) {
+      int most = slot >= 0 ? x->word[slot].mwords : 0;
+      if (most >= 2 && i + 1 < s->n && !rvg_lex_may_join(x, slot, words[i + 1], (size_t)wlen[i + 1]))
+        most = 0;                     /* no spelling goes on with the next token */
+      for (int k = most; k >= 2 && !joined; k--) {
         if (i + k > s->n) continue;
         char *tmp = out;              /* the join, where it stays if it is one */
         size_t t = 0;
