@@ -25,6 +25,7 @@
 ** live in a per-sentence arena; paths share prefixes.
 */
 #include <ctype.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include "parse.h"
@@ -463,6 +464,22 @@ static int word_piece(const rvg_event *e)
   return e->kind == RVG_EV_FIRE && e->word >= 0;
 }
 
+/* Copy k bytes: a trace's pieces are a few bytes, where a memcpy call
+** costs more than the copy (two overlapping loads up to 16 bytes). */
+static inline void copy_short(char *dst, const char *src, size_t k)
+{
+  uint64_t a, b;
+  uint32_t c, d;
+  if (k >= 8 && k <= 16) {
+    memcpy(&a, src, 8); memcpy(&b, src + k - 8, 8);
+    memcpy(dst, &a, 8); memcpy(dst + k - 8, &b, 8);
+  } else if (k >= 4 && k < 8) {
+    memcpy(&c, src, 4); memcpy(&d, src + k - 4, 4);
+    memcpy(dst, &c, 4); memcpy(dst + k - 4, &d, 4);
+  } else if (k > 16) memcpy(dst, src, k);
+  else for (size_t i = 0; i < k; i++) dst[i] = src[i];
+}
+
 /* Append a path's trace in the reference format: "PROD:word " for a
 ** production that took a word, "PROD:" for one that did not,
 ** "storeRel:"/"restoreRel:" for the relative-clause register, and no
@@ -491,11 +508,11 @@ static int trace_append(const rvg_parser *p, const rvg_sentence *s,
       if (e->word >= 0) {
         if (follows) b[--at] = ' ';
         k = (size_t)s->len[e->word];
-        memcpy(b + (at -= k), s->word[e->word], k);
+        copy_short(b + (at -= k), s->word[e->word], k);
       }
       b[--at] = ':';
       k = (size_t)p->plen[e->prod];
-      memcpy(b + (at -= k), p->g->prod[e->prod].name, k);
+      copy_short(b + (at -= k), p->g->prod[e->prod].name, k);
     } else continue;
     follows = 1;
   }
@@ -734,7 +751,7 @@ static inline int next_left(const bstate *st, int from)
 }
 
 /* Start on the current entry's productions, all of them left. */
-static void load_list(rvg_parser *p, const rvg_sentence *s, bstate *st)
+static inline void load_list(rvg_parser *p, const rvg_sentence *s, bstate *st)
 {
   const rvg_entry *e = &p->x->e[s->lk[st->word].idx[st->entry]];
   st->list = e->prod;
