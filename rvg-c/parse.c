@@ -1055,10 +1055,7 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
     y.ev = x->ev;
     y.left = NULL;
     y.nleft = 0;
-    unsigned char *l2 = arena_alloc(c->tmp, (size_t)e->nprod + 1);
-    if (!y.vec || !l2) return -1;
-    if (e->nprod) memcpy(l2, left, (size_t)e->nprod);
-    l2[i] = 0;
+    if (!y.vec) return -1;
     int lexed = 0;
     for (int k = 0; k < q->nact && !lexed; k++) {
       const rvg_action *a = &q->act[k];
@@ -1116,7 +1113,13 @@ static int explore(qctx *c, const qpath *x, const unsigned char *left, int nleft
     if (y.ev->tlen > p->furthest->tlen) p->furthest = y.ev;
     trace_line(p, c->s, "fire", q->name, NULL, y.vec, y.ev);
     /* merge states already explored for this word and entry: the same
-    ** CSSR and memory with the same productions left behave the same */
+    ** CSSR and memory with the same productions left behave the same
+    ** (the productions left are copied only here: a lexing path needs
+    ** none) */
+    unsigned char *l2 = arena_alloc(c->tmp, (size_t)e->nprod + 1);
+    if (!l2) return -1;
+    if (e->nprod) memcpy(l2, left, (size_t)e->nprod);
+    l2[i] = 0;
     y.left = l2;
     y.nleft = e->nprod;
     int added = qset_add(p, c->tmp, &c->seen, &y);
