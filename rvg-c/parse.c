@@ -690,12 +690,11 @@ static inline const rvg_word *sem_after(rvg_parser *p, int en, const rvg_word *f
   return e->sem ? sem_merge(p, e, fsem) : fsem;
 }
 
-static void trace_line(rvg_parser *p, const rvg_sentence *s, const char *what,
-                       const char *name, const char *word, const rvg_word *cssr,
-                       const rvg_event *ev)
+static void trace_print(rvg_parser *p, const rvg_sentence *s, const char *what,
+                        const char *name, const char *word, const rvg_word *cssr,
+                        const rvg_event *ev)
 {
   char vec[2048];
-  if (!p->trace) return;
   rvg_vec_format(cssr, p->g->nw, p->g->nfeat, p->g->feat, 0, vec, sizeof vec);
   fprintf(p->trace, "  %-5s %s%s%s\n        CSSR: %s\n", what, name, word ? ":" : "", word ? word : "", vec);
   /* the CPSR's current frame: its role, its words, its semantic vector */
@@ -715,6 +714,15 @@ static void trace_line(rvg_parser *p, const rvg_sentence *s, const char *what,
     fprintf(p->trace, " sem: %s", vec);
   }
   fprintf(p->trace, "\n");
+}
+
+/* --trace: the step, the CSSR after it and the CPSR's current frame (a
+** call only when tracing). */
+static inline void trace_line(rvg_parser *p, const rvg_sentence *s, const char *what,
+                              const char *name, const char *word, const rvg_word *cssr,
+                              const rvg_event *ev)
+{
+  if (p->trace) trace_print(p, s, what, name, word, cssr, ev);
 }
 
 /* -------------------------------------------------- backtracking strategy */
