@@ -376,7 +376,7 @@ static int put_frames(term_t t, const rvg_parser *p, const rvg_sentence *s)
       const rvg_lookup *lk = &s->lk[e->word];
       const char *tok = s->word[e->word];
       const char *prod = p->g->prod[e->prod].name;
-      /* a name is its token: a stem is cut to the lookup's buffer */
+      /* a name is its token, as typed (a quoted one with its quotes) */
       const char *stem = !strcmp(prod, "NAME") || !lk->stem[0] ? tok : lk->stem;
       ok = put_atom(a, tok) && put_atom(a + 1, stem) && put_atom(a + 2, lk->suffix) &&
            put_atom(a + 3, prod) && put_attrs(a + 4, e->entry >= 0 ? &p->x->e[e->entry] : NULL) &&
