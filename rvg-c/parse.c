@@ -961,16 +961,25 @@ typedef struct qpath {
 typedef struct qset {                /* a queue with duplicate merging */
   qpath *v;                          /* paths in arrival order */
   int n, cap;                        /* count and capacity */
-  unsigned *hash;                    /* open addressing over v indices+1 */
+  uint64_t *hash;                    /* open addressing: a path's hash << 32
+                                        | its v index + 1 (0: free) */
   int hcap;                          /* table size (power of two) */
 } qset;
 
+/* A path's hash: its CSSR, memory and productions left (those eight
+** bytes at a time, the last eight overlapping: no byte outside them). */
 static unsigned vhash(const qpath *x, int nw)
 {
   unsigned long long h = 1469598103934665603ull;
   for (int i = 0; i < 2 * nw; i++) { h ^= x->vec[i]; h *= 1099511628211ull; }
   for (int i = 0; i < 2 * nw; i++) { h ^= x->stm[i]; h *= 1099511628211ull; }
-  for (int i = 0; i < x->nleft; i++) { h ^= x->left[i]; h *= 1099511628211ull; }
+  int n = x->nleft;
+  if (n >= 8) {
+    uint64_t v;
+    for (int i = 0; i + 8 <= n; i += 8) { memcpy(&v, x->left + i, 8); h ^= v; h *= 1099511628211ull; }
+    if (n & 7) { memcpy(&v, x->left + n - 8, 8); h ^= v; h *= 1099511628211ull; }
+  } else
+    for (int i = 0; i < n; i++) { h ^= x->left[i]; h *= 1099511628211ull; }
   return (unsigned)(h ^ (h >> 32));
 }
 
@@ -988,20 +997,22 @@ static int qset_add(rvg_parser *p, rvg_arena *a, qset *q, const qpath *x)
   int nw = p->g->nw;
   if (q->n * 2 >= q->hcap) {
     int nc = q->hcap ? q->hcap * 2 : 16;   /* most queues hold a few states */
-    unsigned *nh = arena_alloc(a, sizeof(unsigned) * (size_t)nc);
+    uint64_t *nh = arena_alloc(a, sizeof(uint64_t) * (size_t)nc);
     if (!nh) return -1;
-    memset(nh, 0, sizeof(unsigned) * (size_t)nc);
-    for (int i = 0; i < q->n; i++) {
-      unsigned k = vhash(&q->v[i], nw) & (unsigned)(nc - 1);
+    memset(nh, 0, sizeof(uint64_t) * (size_t)nc);
+    for (int i = 0; i < q->hcap; i++) {   /* the kept hashes: none recomputed */
+      if (!q->hash[i]) continue;
+      unsigned k = (unsigned)(q->hash[i] >> 32) & (unsigned)(nc - 1);
       while (nh[k]) k = (k + 1) & (unsigned)(nc - 1);
-      nh[k] = (unsigned)i + 1;
+      nh[k] = q->hash[i];
     }
     q->hash = nh;
     q->hcap = nc;
   }
-  unsigned k = vhash(x, nw) & (unsigned)(q->hcap - 1);
+  unsigned hx = vhash(x, nw), k = hx & (unsigned)(q->hcap - 1);
   while (q->hash[k]) {
-    if (same_path(&q->v[q->hash[k] - 1], x, nw)) return 0;
+    if ((unsigned)(q->hash[k] >> 32) == hx &&
+        same_path(&q->v[(unsigned)q->hash[k] - 1], x, nw)) return 0;
     k = (k + 1) & (unsigned)(q->hcap - 1);
   }
   if (q->n == q->cap) {
@@ -1013,14 +1024,14 @@ static int qset_add(rvg_parser *p, rvg_arena *a, qset *q, const qpath *x)
     q->cap = nc;
   }
   q->v[q->n] = *x;
-  q->hash[k] = (unsigned)++q->n;
+  q->hash[k] = (uint64_t)hx << 32 | (unsigned)++q->n;
   return 1;
 }
 
 /* Empty q, keeping its memory (only a table that holds paths is cleared). */
 static void qset_clear(qset *q)
 {
-  if (q->n) memset(q->hash, 0, sizeof(unsigned) * (size_t)q->hcap);
+  if (q->n) memset(q->hash, 0, sizeof(uint64_t) * (size_t)q->hcap);
   q->n = 0;
 }
 
