@@ -143,7 +143,8 @@ fuzz: fuzz_load fuzz_sent fuzz_seam
 	./fuzz_load -max_total_time=$(FUZZ_TIME) -max_len=16384 -timeout=10 fuzz-corpus
 	./fuzz_sent -max_total_time=$(FUZZ_TIME) -max_len=2048 -timeout=10 fuzz-sent-corpus
 	mkdir -p fuzz-seam-corpus && cp fuzz-sent-corpus/* fuzz-seam-corpus/
-	ASAN_OPTIONS=detect_leaks=0 ./fuzz_seam -max_total_time=$(FUZZ_TIME) -max_len=512 -timeout=10 fuzz-seam-corpus
+	@# fuzz_seam works in a temporary directory of its own: the corpus by its full path
+	ASAN_OPTIONS=detect_leaks=0 ./fuzz_seam -max_total_time=$(FUZZ_TIME) -max_len=512 -timeout=10 $(CURDIR)/fuzz-seam-corpus
 
 clean:
 	rm -f rvg rvg-asan test_unit bench_rvg bench_seam fuzz_load fuzz_sent fuzz_seam *.o *.d ../prolog/rvg.qlf ../prolog/pragma.qlf
