@@ -22,11 +22,13 @@
     place in time: the sequence numbers of the events that began and ended
     it (every event the memory hears gets the next number).  The world
     before and after a node is the world at those two events.  Worlds are
-    stored compactly: the whole world when a request begins, then for each
-    event the changes the current world (world_store.pl) reported since
-    the last one (an object moved, the arm, the gripper), and a world is
-    rebuilt on demand.  So recording costs the same per motion whatever
-    the number of parts.
+    stored compactly: every change the current world (world_store.pl)
+    reports (an object moved, the arm, the gripper), under the number of
+    the event it comes before, and now and then the whole world (when a
+    request begins and 16 have begun since the last, or when the world is
+    replaced); a world is rebuilt on demand from the last whole one before
+    it.  So recording costs the same per motion, and almost the same per
+    request, whatever the number of parts.
 
     Nothing is recorded in rehearsal (motion_rehearse/1 silences every
     listener), so the memory holds what was really done.  A subtask that
@@ -79,9 +81,11 @@
 :- dynamic
     node_/6,            % node_(Id, Parent, Request, Kind, Start, End); Parent none for a request
     status_/3,          % status_(Id, Request, failed): only failed nodes are listed
-    base_/3,            % base_(Request, Seq, Ref): the world when Request began, recorded
+    base_/2,            % base_(Request, Seq): Request began at event Seq
+    snap_/3,            % snap_(Epoch, Seq, Ref): the whole world at event Seq, recorded
                         % (recordz/3 copies a world of 160 parts in a quarter of assertz's time)
-    delta_/3,           % delta_(Request, Seq, Change): a world_store change heard by Seq
+    delta_/3,           % delta_(Epoch, Seq, Change): a change after Epoch's whole world,
+                        % heard before event Seq (in the order heard)
     request_order_/1,   % request_order_(Id), oldest first
     limit_/1.           % the number of requests kept
 
@@ -95,7 +99,8 @@
 %!  memory_reset is det.  Forgets everything.
 memory_reset :-
     retractall(node_(_,_,_,_,_,_)), retractall(status_(_,_,_)),
-    forall(retract(base_(_, _, Ref)), erase(Ref)), retractall(delta_(_,_,_)),
+    retractall(base_(_, _)), forall(retract(snap_(_, _, Ref)), erase(Ref)),
+    retractall(delta_(_,_,_)), flag(memory_epoch, _, 0), flag(memory_since_snap, _, 0),
     retractall(request_order_(_)),
     nb_setval(memory_open, []),
     flag(memory_seq, _, 0),
@@ -150,17 +155,18 @@ record(E) :-
 
 %!  memory_world_change(+Change) is det.
 %
-%   world_store.pl's listener: a change to the current world, kept while a
-%   request is open (not in a rehearsal, whose world is put back) under
-%   the number the next event will get, so the world when event S is heard
-%   is the request's first world with every change kept under S or before.
+%   world_store.pl's listener: a change to the current world (not in a
+%   rehearsal, whose world is put back), kept under the number the next
+%   event will get and its own order, so the world when event S is heard
+%   is the last whole world before it with every later change kept under
+%   S or before.  A world replaced whole is kept as a whole world.
 memory_world_change(C) :-
     (   motion_rehearsing -> true
-    ;   nb_current(memory_open, Open), Open = [_|_]
-    ->  open_request(Open, R),
-        flag(memory_seq, S0, S0), S is S0 + 1,
-        assertz(delta_(R, S, C))
-    ;   true
+    ;   flag(memory_epoch, E, E),
+        (   E =:= 0 -> true                         % nothing to apply it to yet
+        ;   flag(memory_seq, S0, S0), S is S0 + 1,
+            (   C = world(W) -> whole_world(S, W) ; assertz(delta_(E, S, C)) )
+        )
     ).
 
 open_request(Open, R) :- last(Open, open(R, _, _, _, _)).
@@ -200,9 +206,9 @@ not_a_request(connected(_)).
 
 begin_request(R, S) :-
     next_id(R),
-    world_store_world(W),
-    recordz(memory_base, W, Ref),
-    assertz(base_(R, S, Ref)),
+    flag(memory_since_snap, N0, N0 + 1),
+    (   ( N0 >= 16 ; flag(memory_epoch, 0, 0) ) -> world_store_world(W), whole_world(S, W) ; true ),
+    assertz(base_(R, S)),
     assertz(request_order_(R)),
     state(memory_count, C0), C is C0 + 1, nb_setval(memory_count, C),
     trim.
@@ -257,8 +263,27 @@ drop_request(R) :-
     ),
     retractall(status_(_, R, _)),
     retractall(node_(_, _, R, _, _, _)),
-    forall(retract(base_(R, _, Ref)), erase(Ref)),
-    retractall(delta_(R, _, _)).
+    retractall(base_(R, _)),
+    prune.
+
+%   W is the whole world as of event S: a new epoch begins.
+whole_world(S, W) :-
+    recordz(memory_world, W, Ref),
+    flag(memory_epoch, E0, E0 + 1), E is E0 + 1,
+    assertz(snap_(E, S, Ref)),
+    flag(memory_since_snap, _, 0).
+
+%   Epochs no request kept needs: all before the last whole world at or
+%   before the oldest request's start (one retractall an epoch).
+prune :-
+    (   request_order_(R1), base_(R1, S0) -> true ; S0 = inf ),
+    findall(E-Ref, ( snap_(E, Sq, Ref), ( S0 == inf -> true ; Sq =< S0 ) ), ERs),
+    (   ERs = [_, _|_]
+    ->  max_member(Keep-_, ERs),
+        forall(( member(E-Ref, ERs), E < Keep ),
+               ( retract(snap_(E, _, _)), erase(Ref), retractall(delta_(E, _, _)) ))
+    ;   true
+    ).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -
    Worlds: a request's first world and the changes after it
@@ -286,9 +311,13 @@ apply_change(arm(A), w(Os, _, H), w(Os, A, H)) :- !.
 apply_change(held(H), w(Os, A, _), w(Os, A, H)) :- !.
 apply_change(world(W), _, W).
 
-world_at(R, S, W) :-
-    base_(R, _, Ref), recorded(memory_base, W0, Ref),
-    findall(C, ( delta_(R, S1, C), S1 =< S ), Cs),
+%   The world when event S was heard: the last whole world then, and the
+%   changes after it.
+world_at(_, S, W) :-
+    findall(E-Ref, ( snap_(E, Sq, Ref), Sq =< S ), ERs),
+    max_member(E-Ref, ERs),
+    recorded(memory_world, W0, Ref),
+    findall(C, ( delta_(E, S1, C), S1 =< S ), Cs),
     foldl(apply_change, Cs, W0, W).
 
 /* - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - - -

@@ -195,13 +195,31 @@ scale_world(N, w(Os, A, H)) :-
             Xs),
     append(Os0, Xs, Os).
 
+%   The cell is built afresh for each run, so the bench holds no world
+%   term on the stacks while the task runs (every collection of garbage
+%   would mark it, and bill the bench's own data to the task's motions).
+scale_setup(N) :- reset_planner, scale_world(N, W), set_world(W).
+
+scale_run_ms(N, T) :-
+    scale_setup(N),
+    garbage_collect, garbage_collect_clauses,
+    get_time(W0),
+    ( with_output_to(string(_), assemble_a) -> true ; throw(bench_failed(scale(N))) ),
+    get_time(W1), T is (W1 - W0) * 1000.
+
+%   The cell sizes take turns, run after run, so that each is timed in the
+%   same state of the process (the event memory fills up to its 50
+%   requests over the first runs, and then drops one with each new one).
 bench_scaling :-
     Ns = [5, 20, 40, 80, 160],
-    maplist([N, N-PM]>>( scale_world(N, W),
-                         recorded_motions(W, assemble_a, Ms), length(Ms, NM),
-                         median_ms(31, ( reset_planner, set_world(W) ), assemble_a, T),
-                         PM is T / NM * 1000 ),
-            Ns, Ps),
+    maplist([N, N-NM]>>( scale_world(N, W), recorded_motions(W, assemble_a, Ms), length(Ms, NM) ),
+            Ns, NMs),
+    numlist(1, 31, Runs),
+    findall(N-T, ( member(_, Runs), member(N, Ns), scale_run_ms(N, T) ), NTs),
+    maplist([N-NM, N-PM]>>( findall(T, member(N-T, NTs), Ts), msort(Ts, Sorted),
+                            length(Sorted, L), M is L // 2, nth0(M, Sorted, Med),
+                            PM is Med / NM * 1000 ),
+            NMs, Ps),
     memberchk(5-P5, Ps), memberchk(160-P160, Ps), R is P160 / P5,
     ( R =< 1.5 -> Met = met ; Met = 'NOT met' ),
     format("planner per motion (Appendix A's assemble, 41 motions) by parts in the cell:"),

@@ -152,6 +152,22 @@ test(ten_thousand_requests_bounded) :-
     memory_requests(Rs), length(Rs, 50),
     last(Rs, R), memory_children(R, [T]), memory_node(T, task(moveArm([5,0,3]))).
 
+%   Whole worlds are kept only now and then (every 16 requests) and the
+%   changes between: across those epochs, and after the oldest requests
+%   and their epochs are dropped, each request's worlds before and after
+%   are still exactly where the arm was then.
+test(worlds_across_epochs_and_drops) :-
+    fresh,
+    numlist(1, 70, Is),
+    forall(member(I, Is), ( X is 4 + (I mod 7), quiet(moveArm([X,0,3])) )),
+    memory_requests(Rs), length(Rs, 50),
+    forall(nth1(J, Rs, R),
+           ( I is J + 20, X0 is 4 + ((I - 1) mod 7), X1 is 4 + (I mod 7),
+             memory_world_before(R, WB), world_arm(WB, LB, _),
+             memory_world_after(R, WA), world_arm(WA, LA, _),
+             assertion(LB-LA == [X0,0,3]-[X1,0,3]) )),
+    memory_stats(S), memberchk(deltas(D), S), assertion(D =< (50 + 16) * 2).
+
 test(limit_drops_oldest) :-
     fresh,
     memory_set_limit(2),
