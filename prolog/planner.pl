@@ -165,8 +165,8 @@ attr(O, K, V) :-
 %   The local world for questions about Object: it, and every object whose
 %   footprint meets its own (what rests on it, what it rests on).
 near_object(O, W) :-
-    (   world_store_object(O, L, Ori, F, _)
-    ->  box_at(F, Ori, L, Box), world_store_near([O], [Box], W)
+    (   world_store_object(O, L, _, _, _)
+    ->  near_box_at(O, L, _, W)
     ;   world_store_near([O], [], W)
     ).
 
@@ -936,12 +936,10 @@ fasten_body(A, B) :-
     comment("SUB TASK: Melt ~w TO ~w (make one)", [A, B]),
     world_object(W, B, LB, OB, FB), world_object_attrs(W, B, AB),
     world_store_remove(A),
-    world_store_update(B, becomes(obj(B, LB, OB, FB, AB))),
+    world_store_put(obj(B, LB, OB, FB, AB)),
     say("~w has been removed from the world.", [A]),
     say("Now ~w is part of ~w.", [A, B]),
     (   world_held(W, A) -> unGrip_, depart_(_) ; true ).
-
-becomes(New, _, New).
 
 %   For fastening A to B: the objects whose footprints meet A's or B's
 %   grown one (Near: only they can be in a new overlap, or lose their

@@ -40,6 +40,7 @@
             world_store_set_arm_unknown/0,
             world_store_set_held/1,       % +Held
             world_store_update/2,         % +Name, :Update
+            world_store_put/1,            % +Obj
             world_store_add/1,            % +Obj
             world_store_remove/1,         % +Name
             world_store_near/3,           % +Names, +Regions, -W
@@ -91,25 +92,15 @@ world_store_set(W) :-
     findall(S-N, obj_(N, S, _, _, _, _), SNs),
     keysort(SNs, SNs1),
     pairs_values(SNs1, Ns0),
-    maplist(obj_name, Os, Ns),
+    world_objects(W, Ns),
     (   Ns == Ns0
-    ->  maplist(put_back, Os),
+    ->  maplist(world_store_put, Os),
         world_store_set_held(H),
         (   arm_(Arm) -> true
         ;   retractall(arm_(_)), assertz(arm_(Arm)), changed(arm(Arm))
         )
     ;   replace(W)
     ).
-
-obj_name(obj(N, _, _, _, _), N).
-
-put_back(obj(N, L, O, F, A)) :-
-    (   obj_(N, _, L0, O0, F0, A0), L0-O0-F0-A0 == L-O-F-A
-    ->  true
-    ;   world_store_update(N, becomes(obj(N, L, O, F, A)))
-    ).
-
-becomes(New, _, New).
 
 replace(w(Os, Arm, H)) :-
     clear,
@@ -138,7 +129,7 @@ add_obj(obj(N, L, O, F, A)) :-
 world_store_object(N, L, O, F, A) :-
     (   atom(N)
     ->  obj_(N, _, L, O, F, A)
-    ;   world_store_world(W), world_object(W, N, L, O, F), world_object_attrs(W, N, A)
+    ;   world_store_world(w(Os, _, _)), member(obj(N, L, O, F, A), Os)
     ).
 
 %!  world_store_arm(-Arm) is det.
@@ -244,6 +235,18 @@ world_store_update(N, G) :-
     ),
     (   N1 \== N -> changed(renamed(N, N1)) ; true ),
     (   F == F0, A == A0 -> changed(at(N1, L, O)) ; changed(obj(N1, L, O, F, A)) ).
+
+%!  world_store_put(+Obj) is semidet.
+%
+%   Obj, obj(Name, Loc, Ori, Feat, Attrs), is what the object of its name
+%   is now (nothing changes when it already is); fails when there is none.
+world_store_put(obj(N, L, O, F, A)) :-
+    (   obj_(N, _, L0, O0, F0, A0), L0-O0-F0-A0 == L-O-F-A
+    ->  true
+    ;   world_store_update(N, becomes(obj(N, L, O, F, A)))
+    ).
+
+becomes(New, _, New).
 
 %!  world_store_add(+Obj) is det.  A new object, last in the listing.
 world_store_add(obj(N, L, O, F, A)) :-
