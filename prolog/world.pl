@@ -330,17 +330,7 @@ world_centre_supported(W, N) :-
 %   nothing under it (floats(O)), or the held object is away from the arm
 %   (held_away(O)).  The rules of world files (worldfile.pl).
 world_problem(W, Why) :-
-    world_held(W, H),
-    (   world_object_box(W, A, BA), world_object_box(W, B, BB), A @< B,
-        boxes_overlap(BA, BB)
-    ->  Why = overlap(A, B)
-    ;   world_object(W, O, [_,_,Z], _, _), O \== H,
-        \+ same_number(Z, 0), \+ world_rests_on(W, O, _)
-    ->  Why = floats(O)
-    ;   H \== nothing, world_object(W, H, L, _, _),
-        \+ ( world_arm(W, AL, _), same_point(L, AL) )
-    ->  Why = held_away(H)
-    ).
+    problem_among(W, all, Why).
 
 %!  world_problem_of(+W, +Names, -Why) is semidet.
 %
@@ -350,18 +340,25 @@ world_problem(W, Why) :-
 %   that holds what meets their footprints, it finds what world_problem/2
 %   would on the whole world (the planner's fasten asks its local world).
 world_problem_of(W, Names, Why) :-
+    problem_among(W, Names, Why).
+
+%   The rules once, for the objects Among (a list, or all).
+problem_among(W, Among, Why) :-
     world_held(W, H),
     (   world_object_box(W, A, BA), world_object_box(W, B, BB), A @< B,
-        ( memberchk(A, Names) ; memberchk(B, Names) ),
+        once(( among(Among, A) ; among(Among, B) )),
         boxes_overlap(BA, BB)
     ->  Why = overlap(A, B)
-    ;   world_object(W, O, [_,_,Z], _, _), O \== H, memberchk(O, Names),
+    ;   world_object(W, O, [_,_,Z], _, _), O \== H, among(Among, O),
         \+ same_number(Z, 0), \+ world_rests_on(W, O, _)
     ->  Why = floats(O)
-    ;   H \== nothing, memberchk(H, Names), world_object(W, H, L, _, _),
+    ;   H \== nothing, among(Among, H), world_object(W, H, L, _, _),
         \+ ( world_arm(W, AL, _), same_point(L, AL) )
     ->  Why = held_away(H)
     ).
+
+among(all, _) :- !.
+among(Names, N) :- memberchk(N, Names).
 
 %!  world_max_top(+W, +Exclude, -Top) is det.
 world_max_top(W, Ex, Top) :-
