@@ -164,12 +164,18 @@ replay_motion(m(K, To, H), H0, H) :-
 
 median_ms(N, Setup, Goal, Ms) :-
     numlist(1, N, Is),
-    maplist([_, T]>>( call(Setup),
-                      garbage_collect, garbage_collect_clauses,   % the setup's garbage is not the task's
-                      get_time(W0),
-                      ( with_output_to(string(_), Goal) -> true ; throw(bench_failed(Goal)) ),
-                      get_time(W1), T is (W1 - W0) * 1000 ), Is, Ts),
-    msort(Ts, Sorted), length(Sorted, L), M is L // 2, nth0(M, Sorted, Ms).
+    maplist([_, T]>>run_ms(Setup, Goal, T), Is, Ts),
+    median(Ts, Ms).
+
+%   One run of Goal after Setup, in ms of wall time, output silenced.
+run_ms(Setup, Goal, T) :-
+    call(Setup),
+    garbage_collect, garbage_collect_clauses,     % the setup's garbage is not the task's
+    get_time(W0),
+    ( with_output_to(string(_), Goal) -> true ; throw(bench_failed(Goal)) ),
+    get_time(W1), T is (W1 - W0) * 1000.
+
+median(Ts, M) :- msort(Ts, S), length(S, L), K is L // 2, nth0(K, S, M).
 
 assemble_a :- assemble(part1, part2, [8.0,0.0,0.0]).
 
@@ -200,13 +206,6 @@ scale_world(N, w(Os, A, H)) :-
 %   would mark it, and bill the bench's own data to the task's motions).
 scale_setup(N) :- reset_planner, scale_world(N, W), set_world(W).
 
-scale_run_ms(N, T) :-
-    scale_setup(N),
-    garbage_collect, garbage_collect_clauses,
-    get_time(W0),
-    ( with_output_to(string(_), assemble_a) -> true ; throw(bench_failed(scale(N))) ),
-    get_time(W1), T is (W1 - W0) * 1000.
-
 %   The cell sizes take turns, run after run, so that each is timed in the
 %   same state of the process (the event memory fills up to its 50
 %   requests over the first runs, and then drops one with each new one).
@@ -215,9 +214,8 @@ bench_scaling :-
     maplist([N, N-NM]>>( scale_world(N, W), recorded_motions(W, assemble_a, Ms), length(Ms, NM) ),
             Ns, NMs),
     numlist(1, 31, Runs),
-    findall(N-T, ( member(_, Runs), member(N, Ns), scale_run_ms(N, T) ), NTs),
-    maplist([N-NM, N-PM]>>( findall(T, member(N-T, NTs), Ts), msort(Ts, Sorted),
-                            length(Sorted, L), M is L // 2, nth0(M, Sorted, Med),
+    findall(N-T, ( member(_, Runs), member(N, Ns), run_ms(scale_setup(N), assemble_a, T) ), NTs),
+    maplist([N-NM, N-PM]>>( findall(T, member(N-T, NTs), Ts), median(Ts, Med),
                             PM is Med / NM * 1000 ),
             NMs, Ps),
     memberchk(5-P5, Ps), memberchk(160-P160, Ps), R is P160 / P5,
