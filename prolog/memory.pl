@@ -207,7 +207,8 @@ not_a_request(connected(_)).
 begin_request(R, S) :-
     next_id(R),
     flag(memory_since_snap, N0, N0 + 1),
-    (   ( N0 >= 16 ; flag(memory_epoch, 0, 0) ) -> world_store_world(W), whole_world(S, W) ; true ),
+    whole_world_every(K), flag(memory_epoch, E, E),
+    (   ( N0 >= K ; E =:= 0 ) -> world_store_world(W), whole_world(S, W) ; true ),
     assertz(base_(R, S)),
     assertz(request_order_(R)),
     state(memory_count, C0), C is C0 + 1, nb_setval(memory_count, C),
@@ -265,6 +266,11 @@ drop_request(R) :-
     retractall(node_(_, _, R, _, _, _)),
     retractall(base_(R, _)),
     prune.
+
+%   A request that finds this many begun since the last whole world keeps
+%   a new one: a past world is rebuilt from at most this many requests'
+%   changes, and a request copies the cell only this seldom.
+whole_world_every(16).
 
 %   W is the whole world as of event S: a new epoch begins.
 whole_world(S, W) :-
